@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "donor.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace faceVoidFractions
+{
+    defineTypeNameAndDebug(donor, 0);
+    addToRunTimeSelectionTable(faceVoidFraction, donor, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::faceVoidFractions::donor::donor
+(
+    const dictionary& dict,
+    const fvMesh& mesh
+)
+:
+    faceVoidFraction(dict, mesh)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::faceVoidFractions::donor::interpolate
+(
+    const volScalarField& eps,
+    const surfaceScalarField& phi
+) const
+{
+    return combine
+    (
+        eps,
+        phi,
+        [](const scalar epsOwn, const scalar epsNei, const scalar flux)
+        {
+            return (flux >= 0) ? epsOwn : epsNei;
+        }
+    );
+}
+
+
+// ************************************************************************* //

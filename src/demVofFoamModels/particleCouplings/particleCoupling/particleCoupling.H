@@ -1,0 +1,161 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::particleCoupling
+
+Description
+    Run-time selectable source of moving solid: what occupies the cells
+    besides the fluid and the static solid, and the momentum it exchanges
+    with the fluid.
+
+    Each time step the solver calls, in order:
+      -# advance(): move the particles to the new time level and set the
+         particle solid fraction s_p of every cell;
+      -# setExchange(): the drag for the coming fluid solve, split into an
+         implicit coefficient Ksl [kg/m^3/s] (the matrix diagonal) and an
+         explicit part KslUp (through the face fluxes), so that the fluid
+         receives Ksl (U_p - U) per unit cell volume;
+      -# afterFluidSolve(): the forces on the particles from the new fluid
+         state, exactly opposite to what the fluid received.
+
+    Models: none (fluid only), frozenBed (prescribed porous bed), DEM
+    (LIGGGHTS, in libdemVofFoamDEM).
+
+SourceFiles
+    particleCoupling.C
+    particleCouplingNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleCoupling_H
+#define particleCoupling_H
+
+#include "fluidState.H"
+#include "volFields.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class particleCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleCoupling
+{
+protected:
+
+    // Protected Data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- The whole couplingProperties dictionary
+        const dictionary& couplingDict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("particleCoupling");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            particleCoupling,
+            dictionary,
+            (const fvMesh& mesh, const dictionary& couplingDict),
+            (mesh, couplingDict)
+        );
+
+
+    // Constructors
+
+        //- Construct from the mesh and couplingProperties
+        particleCoupling(const fvMesh& mesh, const dictionary& couplingDict);
+
+        //- No copy construct
+        particleCoupling(const particleCoupling&) = delete;
+
+        //- No copy assignment
+        void operator=(const particleCoupling&) = delete;
+
+
+    // Selectors
+
+        //- Select by name (the "particles" entry of couplingProperties)
+        static autoPtr<particleCoupling> New
+        (
+            const word& modelType,
+            const fvMesh& mesh,
+            const dictionary& couplingDict
+        );
+
+
+    //- Destructor
+    virtual ~particleCoupling() = default;
+
+
+    // Member Functions
+
+        //- Is there any moving solid at all?
+        virtual bool active() const = 0;
+
+        //- Does the particle solid fraction change in time?
+        virtual bool moving() const = 0;
+
+        //- Set the particle solid fraction of the current time level
+        //  (called at the start and after each increment of time)
+        virtual void advance(volScalarField& particleFraction) = 0;
+
+        //- Drag for the coming fluid solve from the current fluid state
+        virtual void setExchange
+        (
+            const fluidState& fluid,
+            const volScalarField& epsP,
+            volScalarField& Ksl,
+            volVectorField& KslUp
+        ) = 0;
+
+        //- Forces on the particles from the solved fluid state
+        virtual void afterFluidSolve
+        (
+            const fluidState& fluid,
+            const volScalarField& epsP,
+            const volScalarField& Ksl,
+            const volVectorField& KslUp
+        )
+        {}
+
+        //- Write the particle state with the fluid fields
+        virtual bool write() const
+        {
+            return true;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
