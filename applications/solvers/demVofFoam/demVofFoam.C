@@ -1,0 +1,174 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Application
+    demVofFoam
+
+Group
+    grpMultiphaseSolvers
+
+Description
+    Solver for dense granular material moving through water with a free
+    surface: two incompressible, isothermal, immiscible fluids (liquid and
+    air) whose interface is captured by the liquid fraction alpha, flowing
+    through the void fraction eps left by static solid and by particles,
+    which may be DEM grains (LIGGGHTS, in the same process and MPI
+    communicator) exchanging drag and buoyancy with the fluid.
+
+    Volume-averaged equations, per unit cell volume (Shigematsu et al.
+    2004, eq. 1-3):
+
+        d(eps)/dt + div(phi) = 0,   phi = eps_f (U_f . S_f)
+
+        d(eps rho U)/dt + div(rho phi U) - div(eps mu_eff grad(U) ...)
+            = -eps grad(p) + eps rho g + eps F_st + Ksl (U_p - U)
+
+        d(eps alpha)/dt + div(alpha phi) + div(alpha (1-alpha) phir) = 0
+
+    with PISO (PIMPLE with nOuterCorrectors 1) pressure-velocity coupling,
+    MULES for alpha and a run-time selectable face porosity eps_f.  With no
+    solid anywhere the solver is interFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "CMULES.H"
+#include "EulerDdtScheme.H"
+#include "subCycle.H"
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "zeroGradientFvPatchFields.H"
+#include "fixedValueFvPatchFields.H"
+#include "solidPhase.H"
+#include "voidFractionLevels.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Solver for two incompressible, isothermal immiscible fluids with"
+        " VOF interface capturing, in the void fraction left by static solid"
+        " and DEM particles (LIGGGHTS) that exchange momentum with the fluid."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createPimpleControl.H"
+    #include "createTimeControls.H"
+    #include "initContinuityErrs.H"
+    #include "createFields.H"
+    #include "createAlphaFluxes.H"
+    #include "checkSchemes.H"
+
+    turbulence->validate();
+
+    const scalar liquidVolume0 =
+        gSum(eps.primitiveField()*alpha1.primitiveField()*mesh.V().field());
+
+    // Rate of change of the void fraction over the current step
+    volScalarField::Internal dEpsdt
+    (
+        IOobject("dEpsdt", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless/dimTime, Zero)
+    );
+
+    {
+        #include "porousCourantNo.H"
+        #include "setInitialDeltaT.H"
+    }
+
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+
+        const scalar maxAlphaCo
+        (
+            runTime.controlDict().lookupOrDefault<scalar>("maxAlphaCo", 1)
+        );
+
+        {
+            #include "porousCourantNo.H"
+            #include "setPorousDeltaT.H"
+        }
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // --- Solids to the new time level: particles, void fraction
+        solids.advance();
+        #include "voidFractionChange.H"
+
+        // --- Pressure-velocity PIMPLE (PISO with one outer corrector) loop
+        while (pimple.loop())
+        {
+            #include "alphaControls.H"
+            #include "alphaEqnSubCycle.H"
+
+            mixture.correct();
+            epsRho = eps*rho;
+
+            if (pimple.firstIter())
+            {
+                // --- Drag from the fluid state at the start of the step
+                mu = mixture.mu();
+                solids.setExchange(fluid);
+            }
+
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                turbulence->correct();
+            }
+        }
+
+        // --- Forces on the particles from the solved fluid
+        if (solids.exchange())
+        {
+            mu = mixture.mu();
+            #include "pressureGradient.H"
+            solids.afterFluidSolve(fluid);
+        }
+
+        #include "liquidReport.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,91 @@
+{
+    volScalarField rAU("rAU", 1.0/UEqn.A());
+    surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
+    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
+
+    // Velocity flux of the previous time level through the current open
+    // face area, for the time-derivative flux correction
+    const surfaceScalarField phiU0("phiU0", phi.oldTime()/epsf);
+
+    surfaceScalarField phiHbyA
+    (
+        "phiHbyA",
+        fvc::flux(HbyA)
+      + fvc::interpolate(epsRho*rAU)*fvc::ddtCorr(U, phiU0)
+    );
+
+    if (p_rgh.needReference())
+    {
+        adjustPhi(phiHbyA, U, p_rgh);
+    }
+
+    // Face forces: surface tension and gravity, weighted by the face
+    // porosity like the pressure gradient; the explicit particle drag
+    surfaceScalarField phig
+    (
+        epsf
+       *(
+            mixture.surfaceTensionForce()
+          - ghf*fvc::snGrad(rho)
+        )*rAUf*mesh.magSf()
+    );
+
+    if (solids.exchange())
+    {
+        phig += fvc::flux(rAU*solids.KslUp());
+    }
+
+    phiHbyA += phig;
+
+    // Update the pressure BCs to ensure flux consistency
+    const surfaceScalarField epsRAUf("epsRAUf", epsf*rAUf);
+    constrainPressure(p_rgh, U, phiHbyA, epsRAUf);
+
+    // Fluid-volume flux and the pressure-equation coefficient
+    const surfaceScalarField phiHbyAf("phiHbyAf", epsf*phiHbyA);
+    const surfaceScalarField rAUff("rAUf", epsf*epsf*rAUf);
+
+    while (pimple.correctNonOrthogonal())
+    {
+        fvScalarMatrix p_rghEqn
+        (
+            fvm::laplacian(rAUff, p_rgh) == fvc::div(phiHbyAf)
+        );
+
+        if (solids.changing())
+        {
+            p_rghEqn -= dEpsdt;
+        }
+
+        p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
+
+        p_rghEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));
+
+        if (pimple.finalNonOrthogonalIter())
+        {
+            phi = phiHbyAf - p_rghEqn.flux();
+
+            p_rgh.relax();
+
+            U = HbyA
+              + rAU*fvc::reconstruct((phig - p_rghEqn.flux()/epsf)/rAUf);
+            U.correctBoundaryConditions();
+            fvOptions.correct(U);
+        }
+    }
+
+    #include "continuityErrors.H"
+
+    p == p_rgh + rho*gh;
+
+    if (p_rgh.needReference())
+    {
+        p += dimensionedScalar
+        (
+            "p",
+            p.dimensions(),
+            pRefValue - getRefCellValue(p, pRefCell)
+        );
+        p_rgh = p - rho*gh;
+    }
+}

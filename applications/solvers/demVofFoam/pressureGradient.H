@@ -1,0 +1,10 @@
+// Total pressure gradient as the momentum equation sees it:
+// grad(p) = grad(p_rgh) + gh grad(rho) + rho g, reconstructed from the same
+// face gradients, so that a grain in still water feels exactly its
+// buoyancy
+gradp =
+    fvc::reconstruct
+    (
+        (fvc::snGrad(p_rgh) + ghf*fvc::snGrad(rho))*mesh.magSf()
+    )
+  + rho*g;
