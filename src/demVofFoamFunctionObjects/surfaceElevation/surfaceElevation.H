@@ -1,0 +1,158 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::functionObjects::surfaceElevation
+
+Group
+    grpFieldFunctionObjects
+
+Description
+    Wave gauges: the free-surface elevation at given horizontal positions,
+    written every time the function object runs (one row per time, one
+    column per gauge), without post-processing the fields.
+
+    At each gauge the vertical line through the mesh is cut, once, into its
+    chords through the cells; the surface height is
+
+        h = z_entry + sum_cells(alpha_c L_c)
+
+    with z_entry the lowest point of the line inside the mesh (the bottom,
+    or the slope surface when solid cells are removed) and L_c the chord
+    length in cell c, exact for a horizontal interface.  The line is
+    assumed filled with liquid from below (no air below the surface).  The
+    elevation written is h - stillLevel.
+
+    "Vertical" is opposite to gravity (constant/g) unless direction is
+    given.  Gauges are moved by 1e-9 of the mesh size off cell faces and
+    edges so that no chord is counted twice.
+
+    Output: postProcessing/<name>/<startTime>/surfaceElevation.dat
+
+Usage
+    \verbatim
+    gauges
+    {
+        type            surfaceElevation;
+        libs            ("libdemVofFoamFunctionObjects.so");
+        alpha           alpha.water;        // default alpha.water
+        stillLevel      0.26;               // default 0
+        locations       ((0.242 0.05 0) (1.827 0.05 0));
+        writeControl    timeStep;
+        writeInterval   1;
+    }
+    \endverbatim
+
+SourceFiles
+    surfaceElevation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_surfaceElevation_H
+#define functionObjects_surfaceElevation_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "pointField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class surfaceElevation Declaration
+\*---------------------------------------------------------------------------*/
+
+class surfaceElevation
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private Data
+
+        //- Name of the liquid fraction field
+        word alphaName_;
+
+        //- Upward unit vector
+        vector up_;
+
+        //- Reference level subtracted from the height
+        scalar stillLevel_;
+
+        //- Gauge positions
+        pointField locations_;
+
+        //- Cells cut by each gauge line (this processor)
+        List<labelList> cells_;
+
+        //- Chord lengths in those cells
+        List<scalarList> lengths_;
+
+        //- Lowest height of each line inside the mesh (all processors)
+        scalarList entry_;
+
+
+    // Private Member Functions
+
+        //- Cut every gauge line into chords through the cells
+        void calcChords();
+
+        //- Header of the output file
+        void writeFileHeader(Ostream& os);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("surfaceElevation");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        surfaceElevation
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~surfaceElevation() = default;
+
+
+    // Member Functions
+
+        //- Read the settings
+        virtual bool read(const dictionary& dict);
+
+        //- Nothing to do between writes
+        virtual bool execute();
+
+        //- Compute and write the elevations
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
