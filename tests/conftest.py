@@ -1,0 +1,57 @@
+"""Session fixtures for the demVofFoam test suite.
+
+Each case runs once per session, in a temporary directory; tests read its
+outputs.  Slow cases carry the ``slow`` marker and are left out by default
+(``bin/test -m slow`` runs them).
+"""
+
+import os
+from pathlib import Path
+
+import pytest
+
+import foam
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "slow: long cases, left out unless -m slow (or -m '')")
+
+
+@pytest.fixture(scope="session")
+def env():
+    """The project environment; a missing part fails the session."""
+    return foam.environment()
+
+
+@pytest.fixture(scope="session")
+def workdir(tmp_path_factory, env):
+    """Where the session's cases run (kept for inspection on failure)."""
+    keep = os.environ.get("DEMVOF_TEST_DIR")
+    if keep:
+        path = Path(keep)
+        path.mkdir(parents=True, exist_ok=True)
+        return path
+    return tmp_path_factory.mktemp("cases")
+
+
+@pytest.fixture(scope="session")
+def tutorial(workdir):
+    """Run a tutorial's short variant once: tutorial("landslide/watts1997").
+
+    The tutorial's Allrun is called with -short; the returned foam.Case is
+    the finished case.
+    """
+    done = {}
+
+    def run(name, *args):
+        key = (name,) + args
+        if key not in done:
+            src = foam.TUTORIALS / name
+            dst = workdir / ("tutorial_" + "_".join(key).replace("/", "_"))
+            case = foam.Case.copy(src, dst)
+            case.run("./Allrun", "-short", *args, log="Allrun")
+            done[key] = case
+        return done[key]
+
+    return run

@@ -1,0 +1,200 @@
+"""Helpers for the demVofFoam test suite: run OpenFOAM cases, read fields,
+logs and postProcessing files.
+
+Everything here needs the project environment (``. etc/bashrc``); bin/test
+sets it up.  A missing OpenFOAM, demVofFoam or LIGGGHTS is a failure, never a
+skip.
+"""
+
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+PROJECT = Path(__file__).resolve().parents[1]
+TUTORIALS = PROJECT / "tutorials"
+CASES = PROJECT / "tests" / "cases"
+
+
+class FoamError(RuntimeError):
+    """A case step that failed: the command, its status and its log tail."""
+
+
+def environment():
+    """Check the project environment; raise (never skip) if incomplete."""
+    missing = [v for v in ("WM_PROJECT_DIR", "FOAM_USER_APPBIN",
+                           "DEMVOF_PROJECT_DIR") if not os.environ.get(v)]
+    if missing:
+        raise RuntimeError(
+            "project environment not set (%s): run the tests with bin/test "
+            "or source etc/bashrc" % ", ".join(missing))
+    solver = Path(os.environ["FOAM_USER_APPBIN"]) / "demVofFoam"
+    if not solver.is_file():
+        raise RuntimeError("%s not built: run ./Allwmake" % solver)
+    for tool in ("blockMesh", "interFoam", "mpirun"):
+        if shutil.which(tool) is None:
+            raise RuntimeError("%s not on PATH: run bin/deps" % tool)
+    return os.environ
+
+
+class Case:
+    """An OpenFOAM case directory."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+
+    @classmethod
+    def copy(cls, src, dst):
+        """Copy a case (tutorial or test case) to dst, without outputs."""
+        src, dst = Path(src), Path(dst)
+        if dst.exists():
+            shutil.rmtree(dst)
+        shutil.copytree(src, dst, symlinks=True, ignore=shutil.ignore_patterns(
+            "log.*", "processor*", "postProcessing", "*.png",
+            "[1-9]*", "0.[0-9]*", "polyMesh"))
+        return cls(dst)
+
+    def run(self, *args, log=None, check=True, timeout=3600, env=None,
+            np=1):
+        """Run a command in the case; its output goes to log.<name>."""
+        args = [str(a) for a in args]
+        if np > 1:
+            args = ["mpirun", "--oversubscribe", "-np", str(np)] + args + [
+                "-parallel"]
+        name = log or Path(args[0] if np == 1 else args[4]).name
+        logfile = self.path / ("log." + name)
+        full_env = dict(os.environ, PWD=str(self.path))
+        if env:
+            full_env.update(env)
+        with open(logfile, "w") as out:
+            proc = subprocess.run(args, cwd=self.path, stdout=out,
+                                  stderr=subprocess.STDOUT, timeout=timeout,
+                                  env=full_env)
+        if check and proc.returncode != 0:
+            tail = "".join(logfile.read_text(errors="replace")
+                           .splitlines(True)[-40:])
+            raise FoamError("%s failed in %s (status %d):\n%s"
+                            % (" ".join(args), self.path, proc.returncode,
+                               tail))
+        return proc
+
+    def log(self, name):
+        return (self.path / ("log." + name)).read_text(errors="replace")
+
+    def foam_dict(self, file, entry, value):
+        """Set an entry of a dictionary with foamDictionary."""
+        subprocess.run(["foamDictionary", "-entry", entry, "-set", str(value),
+                        str(file)], cwd=self.path, check=True,
+                       stdout=subprocess.DEVNULL)
+
+    def times(self):
+        """The time directories, as floats, sorted (0 included)."""
+        out = []
+        for p in self.path.iterdir():
+            if p.is_dir():
+                try:
+                    out.append((float(p.name), p.name))
+                except ValueError:
+                    pass
+        return [name for _, name in sorted(out)]
+
+    def latest_time(self):
+        return self.times()[-1]
+
+    def field(self, name, time=None):
+        """Internal field values of a written field (ascii)."""
+        time = time if time is not None else self.latest_time()
+        return read_internal_field(self.path / str(time) / name)
+
+    def cell_centres(self, time="0"):
+        """Cell centres, written with postProcess -func writeCellCentres."""
+        c = self.path / str(time) / "C"
+        if not c.exists():
+            self.run("postProcess", "-func", "writeCellCentres", "-time",
+                     str(time), log="writeCellCentres")
+        return read_internal_field(c)
+
+    def cell_volumes(self, time="0"):
+        v = self.path / str(time) / "V"
+        if not v.exists():
+            self.run("postProcess", "-func", "writeCellVolumes", "-time",
+                     str(time), log="writeCellVolumes")
+        return read_internal_field(v)
+
+
+_number = r"[-+0-9.eEinfa]+"
+
+
+def read_internal_field(path):
+    """Values of internalField: uniform or nonuniform, scalar or vector."""
+    text = Path(path).read_text()
+    m = re.search(r"internalField\s+uniform\s+(\([^)]*\)|\S+?)\s*;", text)
+    if m:
+        v = m.group(1)
+        if v.startswith("("):
+            return np.array(v.strip("()").split(), float)
+        return np.array(float(v))
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(",
+                  text)
+    if not m:
+        raise ValueError("no internalField in %s" % path)
+    kind, n = m.group(1), int(m.group(2))
+    body = text[m.end():]
+    if kind == "scalar":
+        vals = np.array(body.split(")", 1)[0].split(), float)
+        if vals.size != n:
+            raise ValueError("%s: expected %d values" % (path, n))
+        return vals
+    rows = re.findall(r"\(([^()]*)\)", body[:body.index(")\n;")+1]
+                      if ")\n;" in body else body)[:n]
+    return np.array([r.split() for r in rows], float)
+
+
+def write_scalar_field(path, name, values, patches, location="0"):
+    """Write a volScalarField; patches maps each patch to its type
+    (zeroGradient, empty, ...)."""
+    values = np.asarray(values, float)
+    body = "\n".join("%.17g" % v for v in values)
+    bcs = "\n".join("    %s\n    {\n        type %s;\n    }" % (p, t)
+                    for p, t in patches.items())
+    Path(path).write_text(
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+        "    class volScalarField;\n    location \"%s\";\n"
+        "    object %s;\n}\n\ndimensions [0 0 0 0 0 0 0];\n\n"
+        "internalField nonuniform List<scalar>\n%d\n(\n%s\n)\n;\n\n"
+        "boundaryField\n{\n%s\n}\n" % (location, name, values.size, body,
+                                       bcs))
+
+
+def log_values(text, pattern, group=1):
+    """All matches of a regex with a float group in a log, as an array."""
+    return np.array([float(m.group(group))
+                     for m in re.finditer(pattern, text)])
+
+
+def liquid_volume_history(text):
+    """(volume, relative change) per time step from a demVofFoam log."""
+    rows = re.findall(r"Liquid volume = (\S+) m\^3, relative change since "
+                      r"start = (\S+)", text)
+    return np.array(rows, float).reshape(-1, 2)
+
+
+def alpha_bounds(text):
+    rows = re.findall(r"Min\(alpha\.\w+\) = (\S+)\s+Max\(alpha\.\w+\) = "
+                      r"(\S+)", text)
+    return np.array(rows, float).reshape(-1, 2)
+
+
+def read_dat(path):
+    """A whitespace table with '#' comments (postProcessing files)."""
+    rows = []
+    for line in Path(path).read_text().splitlines():
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        rows.append([float(x) for x in line.replace("(", " ")
+                     .replace(")", " ").split()])
+    return np.array(rows)

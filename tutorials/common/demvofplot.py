@@ -1,0 +1,155 @@
+"""Plotting helpers shared by the demVofFoam tutorials.
+
+Time series come from the function objects' files in postProcessing/
+(several start-time directories, after a restart, are joined in time
+order); snapshots of the free surface, the void fraction and the grains
+are rendered off-screen with pyvista.
+"""
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_series(case, name, filename):
+    """Rows of postProcessing/<name>/<time>/<filename>, all start times,
+    in time order, later restarts overriding earlier rows."""
+    base = Path(case) / "postProcessing" / name
+    if not base.is_dir():
+        raise FileNotFoundError("no function-object output in %s" % base)
+    starts = sorted((d for d in base.iterdir() if d.is_dir()),
+                    key=lambda d: float(d.name))
+    rows = []
+    for start in starts:
+        f = start / filename
+        if not f.exists():
+            continue
+        t0 = float(start.name)
+        rows = [r for r in rows if r[0] < t0]
+        for line in f.read_text().splitlines():
+            line = line.strip()
+            if line and not line.startswith("#"):
+                rows.append([float(x) for x in
+                             line.replace("(", " ").replace(")", " ").split()])
+    if not rows:
+        raise ValueError("no data in %s/*/%s" % (base, filename))
+    return np.array(rows)
+
+
+def elevation(case, name="gauges"):
+    """(time, eta[:, gauge]) from a surfaceElevation function object."""
+    data = read_series(case, name, "surfaceElevation.dat")
+    return data[:, 0], data[:, 1:]
+
+
+def liquid_volume(case, name="liquidVolume"):
+    """(time, volume) from a volFieldValue weightedVolIntegrate."""
+    data = read_series(case, name, "volFieldValue.dat")
+    return data[:, 0], data[:, 1]
+
+
+def plot_elevation(case, labels, out, name="gauges", title=None,
+                   reference=None):
+    """Elevation at each gauge, one panel per gauge.
+
+    reference: optional {label: (t, eta)} drawn as dashed lines.
+    """
+    t, eta = elevation(case, name)
+    fig, axes = plt.subplots(len(labels), 1, sharex=True,
+                             figsize=(7, 2.2 * len(labels) + 0.6))
+    axes = np.atleast_1d(axes)
+    for i, (ax, label) in enumerate(zip(axes, labels)):
+        ax.plot(t, 100 * eta[:, i], "k-", lw=1.2, label="demVofFoam")
+        if reference and label in reference:
+            tr, er = reference[label]
+            ax.plot(tr, 100 * np.asarray(er), "r--", lw=1, label="reference")
+            ax.legend(loc="best", fontsize=8)
+        ax.axhline(0, color="0.6", lw=0.6)
+        ax.set_ylabel("eta [cm]")
+        ax.set_title(label, fontsize=9)
+    axes[-1].set_xlabel("t [s]")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def plot_liquid_volume(case, out, name="liquidVolume"):
+    t, v = liquid_volume(case, name)
+    fig, ax = plt.subplots(figsize=(6, 3))
+    ax.plot(t, (v - v[0]) / v[0] * 100, "k-")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("liquid volume change [%]")
+    ax.set_title("sum(eps alpha V), relative to t = %g s" % t[0], fontsize=9)
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def snapshots(case, times, out, alpha="alpha.water", particles=None,
+              normal=(0, 1, 0), ncols=None, window=(1400, 500)):
+    """Liquid fraction (blue, with the alpha = 0.5 surface), the outline of
+    the solid (void fraction) and the grains at the given times, side by
+    side, as one PNG.
+
+    particles: function time -> path of a VTK file of the grains, or None.
+    """
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW",
+                          "vtkOSOpenGLRenderWindow")
+    import pyvista as pv
+
+    pv.OFF_SCREEN = True
+    foam = Path(case) / "case.foam"
+    foam.touch()
+    reader = pv.OpenFOAMReader(str(foam))
+    available = np.array(reader.time_values)
+    ncols = ncols or len(times)
+    nrows = int(np.ceil(len(times) / ncols))
+    plotter = pv.Plotter(off_screen=True, shape=(nrows, ncols),
+                         window_size=(window[0], window[1] * nrows))
+    for k, t in enumerate(times):
+        tt = available[np.argmin(np.abs(available - t))]
+        reader.set_active_time_value(tt)
+        mesh = reader.read()["internalMesh"].cell_data_to_point_data()
+        plotter.subplot(k // ncols, k % ncols)
+        centre = mesh.center
+        section = mesh.slice(normal=normal, origin=centre)
+        plotter.add_mesh(section, scalars=alpha, cmap="Blues", clim=(0, 1.4),
+                         show_scalar_bar=False)
+        water = section.contour([0.5], scalars=alpha)
+        if water.n_points:
+            plotter.add_mesh(water, color="navy", line_width=2)
+        if "voidFraction" in section.point_data:
+            eps = section.point_data["voidFraction"]
+            if eps.min() < 0.99:
+                solid = section.contour([0.5 * (1 + eps.min())],
+                                        scalars="voidFraction")
+                if solid.n_points:
+                    plotter.add_mesh(solid, color="saddlebrown",
+                                     line_width=2)
+        if particles is not None:
+            path = particles(tt)
+            if path and Path(path).exists():
+                grains = pv.read(str(path))
+                if grains.n_points:
+                    radius = grains.point_data.get("radius")
+                    glyphs = grains.glyph(
+                        scale="radius" if radius is not None else False,
+                        factor=2.0, geom=pv.Sphere(theta_resolution=12,
+                                                   phi_resolution=12))
+                    plotter.add_mesh(glyphs, color="sienna")
+        plotter.add_text("t = %.2f s" % tt, font_size=10)
+        # Looking along +normal: for normal (0 1 0), x to the right
+        plotter.view_vector(tuple(-np.asarray(normal, float)),
+                            viewup=(0, 0, 1))
+        plotter.camera.parallel_projection = True
+        plotter.reset_camera(bounds=mesh.bounds)
+    plotter.screenshot(str(out))
+    plotter.close()
