@@ -49,9 +49,6 @@ if (solids.active() && !phiOnFile)
     phi = solids.facePorosity(phi)*phi;
 }
 
-// Keep the previous time level of phi for ddtCorr
-phi.oldTime();
-
 // Face porosity of the current time step
 surfaceScalarField epsf("epsf", solids.facePorosity(phi));
 
@@ -162,10 +159,7 @@ if (p_rgh.needReference())
 
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
-if (solids.changing())
-{
-    mesh.setFluxRequired("PhiEps");
-}
+mesh.setFluxRequired("PhiEps");
 
 // Total pressure gradient as the momentum equation sees it, for the
 // pressure-gradient (buoyancy) force on the particles
@@ -200,3 +194,30 @@ volScalarField mu
 const fluidState fluid{U, rho, mu, gradp, alpha1, g.value()};
 
 #include "createFvOptions.H"
+
+// Rate of change of the void fraction over the current step
+volScalarField::Internal dEpsdt
+(
+    IOobject("dEpsdt", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimless/dimTime, Zero)
+);
+
+// A starting flux that breaks continuity (inflow into fluid at rest, say)
+// is projected once, as potentialFoam would, so that the first
+// liquid-fraction step stays bounded.  Not on restart (phi read).
+if (!phiOnFile)
+{
+    const scalar divPhiMax = gMax(mag(fvc::div(phi))().primitiveField());
+
+    if (divPhiMax > 0)
+    {
+        Info<< "Projecting the initial flux: max |div(phi)| = "
+            << divPhiMax << " 1/s" << nl << endl;
+
+        #include "projectPhi.H"
+    }
+}
+
+// Keep the previous time level of phi for ddtCorr
+phi.oldTime();

@@ -81,14 +81,6 @@ int main(int argc, char *argv[])
     const scalar liquidVolume0 =
         gSum(eps.primitiveField()*alpha1.primitiveField()*mesh.V().field());
 
-    // Rate of change of the void fraction over the current step
-    volScalarField::Internal dEpsdt
-    (
-        IOobject("dEpsdt", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimless/dimTime, Zero)
-    );
-
     {
         #include "porousCourantNo.H"
         #include "setInitialDeltaT.H"

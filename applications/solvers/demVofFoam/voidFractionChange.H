@@ -1,12 +1,7 @@
 // The solids have moved to the new time level: the face porosity of this
 // step, and the flux of the last step made consistent with the change of
 // the void fraction, so that the liquid-fraction equation (solved first,
-// with that flux) sees d(eps)/dt + div(phi) = 0 and stays bounded:
-//
-//     phi -= eps_f grad(Phi) . S_f,  laplacian(eps_f, Phi) = d(eps)/dt + div(phi)
-//
-// Phi is zero on the patches where p_rgh is fixed (the displaced fluid
-// leaves there) and has zero gradient elsewhere.
+// with that flux) sees d(eps)/dt + div(phi) = 0 and stays bounded.
 
 if (solids.active())
 {
@@ -17,51 +12,5 @@ if (solids.changing())
 {
     dEpsdt = (eps() - eps.oldTime()())/runTime.deltaT();
 
-    wordList PhiTypes
-    (
-        p_rgh.boundaryField().size(),
-        zeroGradientFvPatchScalarField::typeName
-    );
-
-    forAll(p_rgh.boundaryField(), patchi)
-    {
-        if (p_rgh.boundaryField()[patchi].fixesValue())
-        {
-            PhiTypes[patchi] = fixedValueFvPatchScalarField::typeName;
-        }
-    }
-
-    volScalarField PhiEps
-    (
-        IOobject
-        (
-            "PhiEps",
-            runTime.timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh,
-        dimensionedScalar(dimArea/dimTime, Zero),
-        PhiTypes
-    );
-
-    for (label nonOrth = 0; nonOrth <= pimple.nNonOrthCorr(); ++nonOrth)
-    {
-        fvScalarMatrix PhiEqn
-        (
-            fvm::laplacian(epsf, PhiEps, "laplacian(rAUf,p_rgh)")
-         == fvc::div(phi)
-        );
-        PhiEqn -= dEpsdt;
-
-        PhiEqn.setReference(pRefCell, 0);
-        PhiEqn.solve(mesh.solver(p_rgh.select(true)));
-
-        if (nonOrth == pimple.nNonOrthCorr())
-        {
-            phi -= PhiEqn.flux();
-        }
-    }
+    #include "projectPhi.H"
 }

@@ -1,0 +1,165 @@
+"""Static solid: setSolidFraction's exact volumes, and a shoreline that moves
+up a slope represented by porosity.
+"""
+
+import numpy as np
+import pytest
+
+import demvofplot
+import foam
+
+
+def header(cls, obj, location="system"):
+    return ("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+            "    class %s;\n    location \"%s\";\n    object %s;\n}\n\n"
+            % (cls, location, obj))
+
+
+def octahedron_stl(path, centre, r):
+    """Closed octahedron, outward normals; volume 4/3 r^3."""
+    c = np.asarray(centre, float)
+    P = [c + d for d in (np.array([r, 0, 0]), np.array([-r, 0, 0]),
+                         np.array([0, r, 0]), np.array([0, -r, 0]),
+                         np.array([0, 0, r]), np.array([0, 0, -r]))]
+    F = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4),
+         (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
+    lines = ["solid octahedron"]
+    for a, b, cc in F:
+        n = np.cross(P[b] - P[a], P[cc] - P[a])
+        lines += [" facet normal %.17g %.17g %.17g" % tuple(n), "  outer loop"]
+        lines += ["   vertex %.17g %.17g %.17g" % tuple(P[v])
+                  for v in (a, b, cc)]
+        lines += ["  endloop", " endfacet"]
+    lines.append("endsolid octahedron")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def positive_part_integral(a, b, c):
+    """Integral over the unit square of max(0, a - b v - c w)."""
+    p = lambda x: max(x, 0.0)**3
+    return (a**3 - p(a - b) - p(a - c) + p(a - b - c)) / (6 * b * c)
+
+
+# Regions in the sheared, graded unit box (volume 1; x = u + 0.1 v)
+REGIONS = {
+    # solid where x + 0.3 y + 0.7 z <= 0.6, i.e. u + 0.4 v + 0.7 w <= 0.6
+    "halfSpace": ("{ type halfSpace; point (0.6 0 0); normal (1 0.3 0.7); }",
+                  positive_part_integral(0.6, 0.4, 0.7)),
+    "box": ("{ type box; min (0.3 0.2 0.25); max (0.8 0.9 0.5); }",
+            0.5 * 0.7 * 0.25),
+    # z <= 0.5 and x >= 0.5: int_0^1 (0.5 + 0.1 v) dv * 0.5
+    "convex": ("{ type convex; planes ( { point (0 0 0.5); normal (0 0 1); }"
+               " { point (0.5 0 0); normal (-1 0 0); } ); }", 0.55 * 0.5),
+    "surface": ('{ type surface; file "constant/triSurface/oct.stl"; }',
+                4.0 / 3.0 * 0.3125**3),
+}
+
+
+@pytest.fixture(scope="module", params=sorted(REGIONS))
+def solidBox(request, workdir):
+    name = request.param
+    region, exact = REGIONS[name]
+    case = foam.Case.copy(foam.CASES / "unitBox", workdir / ("ssf_" + name))
+    case.run("blockMesh")
+    (case.path / "constant" / "triSurface").mkdir(exist_ok=True)
+    # Vertices exact in single precision (STL files hold floats)
+    octahedron_stl(case.path / "constant" / "triSurface" / "oct.stl",
+                   (0.5625, 0.5, 0.5), 0.3125)
+    (case.path / "system" / "setSolidFractionDict").write_text(
+        header("dictionary", "setSolidFractionDict")
+        + "minOpenFraction 0;\n\nregions\n(\n    solid %s\n);\n" % region)
+    case.run("setSolidFraction")
+    return case, exact
+
+
+def test_solid_volume_exact(solidBox):
+    """sum(s_o V) equals the analytic solid volume to 1e-12 relative: each
+    cell is clipped exactly, whatever the grading and shear of the mesh
+    (minOpenFraction 0: no cell is rounded to solid)."""
+    case, exact = solidBox
+    so = case.field("solidFraction", "0")
+    V = case.cell_volumes()
+    assert np.sum(so * V) == pytest.approx(exact, rel=1e-12)
+
+
+def test_solid_fraction_bounds(solidBox):
+    """0 <= s_o <= 1; cells wholly inside are exactly 1, cut cells exist."""
+    case, _ = solidBox
+    so = case.field("solidFraction", "0")
+    assert so.min() >= 0 and so.max() <= 1
+    assert np.any(np.abs(so - 1) < 1e-14)
+    assert np.any((so > 1e-3) & (so < 1 - 1e-3))
+
+
+# --------------------------------------------------------------------------
+# The shoreline on a porosity slope
+# --------------------------------------------------------------------------
+
+INFLOW = 0.02 * 0.05 * 0.01     # m^3/s: 0.02 m/s through 0.05 m x 0.01 m
+H0 = 0.05                       # initial water level [m]
+DURATION = 5.0
+
+
+def open_area(h):
+    """Open cross-section below level h: the slope is z = x - 0.105."""
+    return 0.5 * h**2 + 0.105 * h
+
+
+@pytest.fixture(scope="module")
+def slopeTank(workdir):
+    """2D tank, 45 degree slope as static solid (cut cells kept, solid cells
+    removed with subsetMesh), filled from the bottom for 5 s."""
+    case = foam.Case.copy(foam.CASES / "slopeTank", workdir / "slopeTank")
+    case.run("blockMesh")
+    case.run("setSolidFraction")
+    case.run("subsetMesh", "-overwrite", "fluidCells", "-patch", "slope")
+    case.run("setFields")
+    case.run("demVofFoam")
+    return case
+
+
+def analytic_level():
+    """The level that holds the initial water plus the inflow."""
+    target = open_area(H0) + INFLOW * DURATION / 0.01
+    return -0.105 + np.sqrt(0.105**2 + 2 * target)
+
+
+def test_slope_liquid_volume(slopeTank):
+    """Liquid volume = initial + inflow, to 1e-9 relative (the inlet's
+    liquid fraction is 1 and its face porosity 1)."""
+    history = foam.liquid_volume_history(slopeTank.log("demVofFoam"))
+    expected = open_area(H0) * 0.01 + INFLOW * DURATION
+    assert history[-1, 0] == pytest.approx(expected, rel=1e-9)
+
+
+def test_level_rises_as_volume_says(slopeTank):
+    """The gauge away from the slope reads the level that the open volume
+    below it holds, within 1 mm (a tenth of a cell)."""
+    t, eta = demvofplot.elevation(slopeTank.path)
+    assert t[-1] == pytest.approx(DURATION)
+    assert eta[-1, 0] == pytest.approx(analytic_level(), abs=1e-3)
+
+
+def test_shoreline_moves_up_the_slope(slopeTank):
+    """Cut cells of the slope fill as the level passes them: the shoreline
+    climbs from 0.05 m to about 0.079 m with no special treatment (the
+    paper's shoreline fix is not needed).  Cut cells whose centre is a cell
+    below the level are full (alpha > 0.99), a cell above it empty
+    (alpha < 0.01)."""
+    h = analytic_level()
+    so = slopeTank.field("solidFraction", "0")
+    alpha = slopeTank.field("alpha.water", "5")
+    z = slopeTank.cell_centres()[:, 2]
+    cut = so > 0
+    below = cut & (z < h - 0.01)
+    above = cut & (z > h + 0.01)
+    newly_wet = below & (z > H0)
+    assert newly_wet.sum() >= 2
+    assert alpha[below].min() > 0.99
+    assert alpha[above].max() < 0.01
+
+
+def test_slope_liquid_fraction_bounded(slopeTank):
+    bounds = foam.alpha_bounds(slopeTank.log("demVofFoam"))
+    assert bounds[:, 0].min() > -1e-4
+    assert bounds[:, 1].max() < 1 + 1e-6
