@@ -81,6 +81,25 @@ class Case:
                                tail))
         return proc
 
+    def render(self, **values):
+        """Replace @KEY@ in every text file of the case by values[KEY];
+        a placeholder left without a value is an error."""
+        for f in self.path.rglob("*"):
+            if not f.is_file() or "polyMesh" in f.parts:
+                continue
+            try:
+                text = f.read_text()
+            except UnicodeDecodeError:
+                continue
+            new = re.sub(r"@([A-Z0-9_]+)@",
+                         lambda m: str(values[m.group(1)])
+                         if m.group(1) in values else m.group(0), text)
+            left = re.findall(r"@([A-Z0-9_]+)@", new)
+            if left:
+                raise KeyError("%s: no value for %s" % (f, ", ".join(left)))
+            if new != text:
+                f.write_text(new)
+
     def log(self, name):
         return (self.path / ("log." + name)).read_text(errors="replace")
 

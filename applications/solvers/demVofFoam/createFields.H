@@ -195,6 +195,37 @@ const fluidState fluid{U, rho, mu, gradp, alpha1, g.value()};
 
 #include "createFvOptions.H"
 
+// Potential of the flux correction for a moving void fraction
+wordList PhiTypes
+(
+    p_rgh.boundaryField().size(),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+forAll(p_rgh.boundaryField(), patchi)
+{
+    if (p_rgh.boundaryField()[patchi].fixesValue())
+    {
+        PhiTypes[patchi] = fixedValueFvPatchScalarField::typeName;
+    }
+}
+
+volScalarField PhiEps
+(
+    IOobject
+    (
+        "PhiEps",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE,
+        false
+    ),
+    mesh,
+    dimensionedScalar(dimArea/dimTime, Zero),
+    PhiTypes
+);
+
 // Rate of change of the void fraction over the current step
 volScalarField::Internal dEpsdt
 (

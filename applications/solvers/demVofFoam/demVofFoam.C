@@ -84,6 +84,15 @@ int main(int argc, char *argv[])
     {
         #include "porousCourantNo.H"
         #include "setInitialDeltaT.H"
+        runTime.setDeltaT(solids.constrainDeltaT(runTime.deltaTValue()));
+    }
+
+    // --- Forces on the particles from the initial fluid state
+    if (solids.exchange())
+    {
+        #include "pressureGradient.H"
+        solids.setExchange(fluid);
+        solids.afterFluidSolve(fluid);
     }
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -2,39 +2,10 @@
 //
 //     phi -= eps_f grad(Phi) . S_f,  laplacian(eps_f, Phi) = d(eps)/dt + div(phi)
 //
-// Phi is zero on the patches where p_rgh is fixed (fluid leaves or enters
-// there) and has zero gradient elsewhere; p_rghFinal's solver settings.
+// Phi (PhiEps, kept from step to step as the starting guess) is zero on the
+// patches where p_rgh is fixed (fluid leaves or enters there) and has zero
+// gradient elsewhere; p_rghFinal's solver settings.
 {
-    wordList PhiTypes
-    (
-        p_rgh.boundaryField().size(),
-        zeroGradientFvPatchScalarField::typeName
-    );
-
-    forAll(p_rgh.boundaryField(), patchi)
-    {
-        if (p_rgh.boundaryField()[patchi].fixesValue())
-        {
-            PhiTypes[patchi] = fixedValueFvPatchScalarField::typeName;
-        }
-    }
-
-    volScalarField PhiEps
-    (
-        IOobject
-        (
-            "PhiEps",
-            runTime.timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh,
-        dimensionedScalar(dimArea/dimTime, Zero),
-        PhiTypes
-    );
-
     for (label nonOrth = 0; nonOrth <= pimple.nNonOrthCorr(); ++nonOrth)
     {
         fvScalarMatrix PhiEqn

@@ -8,14 +8,18 @@ if (adjustTimeStep)
     const scalar deltaTFact =
         min(min(maxDeltaTFact, 1.0 + 0.1*maxDeltaTFact), 1.2);
 
-    runTime.setDeltaT
-    (
-        min
-        (
-            deltaTFact*runTime.deltaTValue(),
-            maxDeltaT
-        )
-    );
+    const scalar deltaT = min(deltaTFact*runTime.deltaTValue(), maxDeltaT);
+
+    if (solids.exchange())
+    {
+        // A multiple of the DEM step, write times not forced (adjusting
+        // to them would break the multiple)
+        runTime.setDeltaT(solids.constrainDeltaT(deltaT), false);
+    }
+    else
+    {
+        runTime.setDeltaT(deltaT);
+    }
 
     Info<< "deltaT = " <<  runTime.deltaTValue() << endl;
 }

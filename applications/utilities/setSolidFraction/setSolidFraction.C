@@ -236,21 +236,17 @@ void addSurface
 
         // Only cells under the triangle's footprint can be cut
         const boundBox tbb(pointField({pts[t[0]], pts[t[1]], pts[t[2]]}));
+        const scalarField& V = mesh.V();
 
-        List<bool> candidate(so.size(), false);
         forAll(bbs, celli)
         {
             const boundBox& bb = bbs[celli];
-            candidate[celli] =
+            if
+            (
                 bb.min().x() < tbb.max().x() && bb.max().x() > tbb.min().x()
              && bb.min().y() < tbb.max().y() && bb.max().y() > tbb.min().y()
-             && bb.min().z() < tbb.max().z();
-        }
-
-        const scalarField& V = mesh.V();
-        forAll(so, celli)
-        {
-            if (candidate[celli])
+             && bb.min().z() < tbb.max().z()
+            )
             {
                 so[celli] +=
                     orient*sign

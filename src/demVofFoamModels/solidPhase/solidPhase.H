@@ -217,6 +217,12 @@ public:
 
         // Evolution
 
+            //- The CFD time step the particle coupling allows
+            scalar constrainDeltaT(const scalar deltaT) const
+            {
+                return particles_->constrainDeltaT(deltaT);
+            }
+
             //- Move the solid to the current time level (after ++runTime)
             void advance();
 

@@ -119,6 +119,13 @@ public:
         //- Does the particle solid fraction change in time?
         virtual bool moving() const = 0;
 
+        //- The CFD time step the coupling allows (e.g. a multiple of the
+        //  DEM time step), given the one the Courant numbers allow
+        virtual scalar constrainDeltaT(const scalar deltaT) const
+        {
+            return deltaT;
+        }
+
         //- Set the particle solid fraction of the current time level
         //  (called at the start and after each increment of time)
         virtual void advance(volScalarField& particleFraction) = 0;

@@ -1,0 +1,953 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "DEM.H"
+#include "fvMesh.H"
+#include "volFields.H"
+#include "checkKeywords.H"
+#include "clockTime.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "mathematicalConstants.H"
+#include "flipOp.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace particleCouplings
+{
+    defineTypeNameAndDebug(DEM, 0);
+    addToRunTimeSelectionTable(particleCoupling, DEM, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class Type>
+void Foam::particleCouplings::DEM::reverseSum(List<Type>& remote) const
+{
+    mapDistributeBase::distribute
+    (
+        Pstream::commsTypes::nonBlocking,
+        List<labelPair>(),
+        tag_.size(),
+        map_().constructMap(),
+        false,
+        map_().subMap(),
+        false,
+        remote,
+        plusEqOp<Type>(),
+        flipOp(),
+        Type(Zero)
+    );
+}
+
+
+template<class Type>
+void Foam::particleCouplings::DEM::distribute(List<Type>& local) const
+{
+    map_().distribute(local);
+}
+
+
+template<class Type>
+Foam::List<Type> Foam::particleCouplings::DEM::cellAverage
+(
+    const GeometricField<Type, fvPatchField, volMesh>& fld
+) const
+{
+    List<Type> avg(nRemote_, Zero);
+    forAll(avg, j)
+    {
+        const labelList& cells = rCells_[j];
+        const scalarList& w = rWeights_[j];
+        forAll(cells, k)
+        {
+            avg[j] += w[k]*fld[cells[k]];
+        }
+    }
+    return avg;
+}
+
+
+void Foam::particleCouplings::DEM::checkSetup() const
+{
+    const fileName where(input_);
+
+    if (dem_->units() != "si")
+    {
+        FatalErrorInFunction
+            << "The DEM input " << where << " uses units '"
+            << dem_->units() << "'; demVofFoam needs 'units si'"
+            << exit(FatalError);
+    }
+    if (!dem_->hasCoupling() || !dem_->hasFluidForce())
+    {
+        FatalErrorInFunction
+            << "The DEM input " << where << " must define"
+            << " 'fix ID all couple/cfd couple_every 1 mpi' and"
+            << " 'fix ID2 all couple/cfd/force' (found couple/cfd: "
+            << dem_->hasCoupling() << ", couple/cfd/force: "
+            << dem_->hasFluidForce() << ")" << exit(FatalError);
+    }
+    if (!(dem_->timeStep() > 0))
+    {
+        FatalErrorInFunction
+            << "The DEM input " << where << " sets no positive timestep"
+            << exit(FatalError);
+    }
+
+    const Time& runTime = mesh_.time();
+    const scalar dtDEM = dem_->timeStep();
+    const bool adjust =
+        runTime.controlDict().lookupOrDefault("adjustTimeStep", false);
+
+    if (!adjust)
+    {
+        const scalar n = runTime.deltaTValue()/dtDEM;
+        if (n < 1 - 1e-9 || mag(n - std::round(n)) > 1e-6*n)
+        {
+            FatalIOErrorInFunction(runTime.controlDict())
+                << "deltaT = " << runTime.deltaTValue() << " in "
+                << runTime.controlDict().name() << " is not a whole"
+                << " multiple of the DEM time step " << dtDEM << " (from "
+                << where << ")." << nl
+                << "    Set deltaT to n x " << dtDEM << ", or"
+                << " 'adjustTimeStep yes' to let demVofFoam choose n"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::particleCouplings::DEM::readParticles()
+{
+    dem_->localParticles(tag_, x_, Up_, d_, rhoP_);
+
+    // Non-physical particles are an input error (all ranks agree)
+    label nBad = 0;
+    forAll(d_, i)
+    {
+        if (!(d_[i] > 0) || !(rhoP_[i] > 0))
+        {
+            if (nBad < 5)
+            {
+                Pout<< "    particle " << tag_[i] << " at " << x_[i]
+                    << ": diameter " << d_[i] << ", density " << rhoP_[i]
+                    << endl;
+            }
+            ++nBad;
+        }
+    }
+    reduce(nBad, sumOp<label>());
+    if (nBad)
+    {
+        FatalErrorInFunction
+            << nBad << " particles of the DEM input " << input_
+            << " have a diameter or density that is not positive"
+            << " (the first are listed above)" << exit(FatalError);
+    }
+
+    V_ = (constant::mathematical::pi/6.0)*pow3(d_);
+    nGlobal_ = returnReduce(tag_.size(), sumOp<label>());
+}
+
+
+void Foam::particleCouplings::DEM::route()
+{
+    const label nProcs = Pstream::nProcs();
+
+    List<DynamicList<label>> send(nProcs);
+
+    forAll(x_, i)
+    {
+        const scalar reach =
+            unitReach_*voidFraction_->spreadRadius(0.5*d_[i], DeltaMax_)
+          + SMALL*DeltaMax_;
+
+        forAll(procBb_, proci)
+        {
+            const boundBox& bb = procBb_[proci];
+            if (bb.empty())
+            {
+                continue;
+            }
+            bool near = true;
+            for (direction k = 0; k < 3; ++k)
+            {
+                if
+                (
+                    x_[i][k] < bb.min()[k] - reach
+                 || x_[i][k] > bb.max()[k] + reach
+                )
+                {
+                    near = false;
+                    break;
+                }
+            }
+            if (near)
+            {
+                send[proci].append(i);
+            }
+        }
+    }
+
+    labelListList subMap(nProcs);
+    forAll(send, proci)
+    {
+        subMap[proci].transfer(send[proci]);
+    }
+
+    labelList recvSizes;
+    Pstream::exchangeSizes(subMap, recvSizes);
+
+    labelListList constructMap(nProcs);
+    label n = 0;
+    forAll(constructMap, proci)
+    {
+        constructMap[proci] = identity(recvSizes[proci], n);
+        n += recvSizes[proci];
+    }
+    nRemote_ = n;
+
+    map_.reset
+    (
+        new mapDistribute(n, std::move(subMap), std::move(constructMap))
+    );
+}
+
+
+void Foam::particleCouplings::DEM::locate()
+{
+    // What the ranks that map a particle need of it
+    pointField rx(x_);
+    scalarField rd(d_);
+    labelList rtag(tag_);
+    rUp_ = Up_;
+    distribute(rx);
+    distribute(rd);
+    distribute(rtag);
+    distribute(rUp_);
+    rV_ = (constant::mathematical::pi/6.0)*pow3(rd);
+
+    const pointField& unit = voidFraction_->unitPoints();
+    const scalarField& frac = voidFraction_->fractions();
+    const scalarField& Vc = mesh_.V();
+    const scalar maxRatio = voidFraction_->maxDiameterRatio();
+
+    rCells_.setSize(nRemote_);
+    rWeights_.setSize(nRemote_);
+    scalarField rFound(nRemote_, Zero);
+
+    Map<label> newLastCell(2*nRemote_ + 1);
+    label nTooLarge = 0;
+    scalar worstRatio = 0;
+
+    DynamicList<label> cells(unit.size());
+    DynamicList<scalar> weights(unit.size());
+
+    forAll(rx, j)
+    {
+        cells.clear();
+        weights.clear();
+
+        const scalar r = 0.5*rd[j];
+        const scalar R = voidFraction_->spreadRadius(r, DeltaMax_);
+
+        const auto last = lastCell_.cfind(rtag[j]);
+        const label c0 = locator_.findCell(rx[j], last.found() ? *last : -1);
+
+        if (c0 >= 0)
+        {
+            newLastCell.set(rtag[j], c0);
+
+            const scalar ratio = rd[j]/::cbrt(Vc[c0]);
+            if (ratio > maxRatio*(1 + 1e-6))
+            {
+                ++nTooLarge;
+                worstRatio = max(worstRatio, ratio);
+            }
+        }
+
+        // All sub-volumes in the centre's cell: an axis-aligned cell that
+        // holds the whole spread sphere
+        if
+        (
+            c0 >= 0
+         && locator_.isBox(c0)
+         && locator_.cellBox(c0).contains(rx[j] - vector::one*R*unitReach_)
+         && locator_.cellBox(c0).contains(rx[j] + vector::one*R*unitReach_)
+        )
+        {
+            cells.append(c0);
+            weights.append(1);
+        }
+        else
+        {
+            label seed = c0;
+            forAll(unit, k)
+            {
+                const label c = locator_.findCell(rx[j] + R*unit[k], seed);
+                if (c < 0)
+                {
+                    continue;
+                }
+                seed = c;
+
+                const label pos = cells.find(c);
+                if (pos < 0)
+                {
+                    cells.append(c);
+                    weights.append(frac[k]);
+                }
+                else
+                {
+                    weights[pos] += frac[k];
+                }
+            }
+        }
+
+        rCells_[j] = cells;
+        rWeights_[j] = weights;
+        rFound[j] = sum(weights);
+    }
+
+    lastCell_.transfer(newLastCell);
+
+    reduce(nTooLarge, sumOp<label>());
+    if (nTooLarge)
+    {
+        reduce(worstRatio, maxOp<scalar>());
+        FatalErrorInFunction
+            << nTooLarge << " particles are too large for the void fraction"
+            << " model '" << voidFraction_->type() << "' (diameter up to "
+            << worstRatio << " cell lengths; it allows " << maxRatio
+            << ")." << nl
+            << "    Use 'type kernel;' in the voidFraction dictionary of "
+            << couplingDict_.name() << " (up to "
+            << "4 cell lengths), or a coarser mesh" << exit(FatalError);
+    }
+
+    // Total found fraction of every particle over the ranks, renormalised
+    scalarField found(rFound);
+    reverseSum(found);
+    found_ = found;
+
+    scalarField rTotal(found_);
+    distribute(rTotal);
+
+    forAll(rWeights_, j)
+    {
+        if (rTotal[j] > 0)
+        {
+            for (scalar& w : rWeights_[j])
+            {
+                w /= rTotal[j];
+            }
+        }
+    }
+
+    // Particles that nothing of the mesh holds
+    label nLost = 0;
+    forAll(found_, i)
+    {
+        if (!(found_[i] > 0))
+        {
+            if (!started_ && nLost < 5)
+            {
+                Pout<< "    particle " << tag_[i] << " at " << x_[i]
+                    << " is outside the fluid mesh" << endl;
+            }
+            ++nLost;
+        }
+    }
+    nLost_ = returnReduce(nLost, sumOp<label>());
+
+    if (!started_ && nLost_)
+    {
+        FatalErrorInFunction
+            << nLost_ << " of the " << nGlobal_ << " particles of the DEM"
+            << " input " << input_ << " are outside the fluid mesh at the"
+            << " start (the first are listed above; mesh bounds "
+            << boundBox(mesh_.points(), true) << ")" << exit(FatalError);
+    }
+}
+
+
+void Foam::particleCouplings::DEM::writeParticles() const
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+
+    List<labelList> allTag(nProcs);
+    List<pointField> allX(nProcs);
+    List<vectorField> allU(nProcs);
+    List<scalarField> allD(nProcs);
+    List<scalarField> allRho(nProcs);
+    List<vectorField> allF(nProcs);
+
+    allTag[me] = tag_;
+    allX[me] = x_;
+    allU[me] = Up_;
+    allD[me] = d_;
+    allRho[me] = rhoP_;
+    allF[me] = F_;
+
+    Pstream::gatherList(allTag);
+    Pstream::gatherList(allX);
+    Pstream::gatherList(allU);
+    Pstream::gatherList(allD);
+    Pstream::gatherList(allRho);
+    Pstream::gatherList(allF);
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const labelList tag
+    (
+        ListListOps::combine<labelList>(allTag, accessOp<labelList>())
+    );
+    const pointField x
+    (
+        ListListOps::combine<pointField>(allX, accessOp<pointField>())
+    );
+    const vectorField U
+    (
+        ListListOps::combine<vectorField>(allU, accessOp<vectorField>())
+    );
+    const scalarField d
+    (
+        ListListOps::combine<scalarField>(allD, accessOp<scalarField>())
+    );
+    const scalarField rho
+    (
+        ListListOps::combine<scalarField>(allRho, accessOp<scalarField>())
+    );
+    const vectorField F
+    (
+        ListListOps::combine<vectorField>(allF, accessOp<vectorField>())
+    );
+
+    const Time& runTime = mesh_.time();
+    const fileName dir(runTime.globalPath()/"VTK"/"particles");
+    mkDir(dir);
+    const word file("particles_" + runTime.timeName() + ".vtk");
+
+    {
+        OFstream os(dir/file);
+        os.precision(10);
+        os  << "# vtk DataFile Version 3.0" << nl
+            << "demVofFoam particles at t = " << runTime.timeName() << nl
+            << "ASCII" << nl
+            << "DATASET POLYDATA" << nl
+            << "POINTS " << x.size() << " double" << nl;
+        for (const point& p : x)
+        {
+            os  << p.x() << ' ' << p.y() << ' ' << p.z() << nl;
+        }
+        os  << "VERTICES " << x.size() << ' ' << 2*x.size() << nl;
+        forAll(x, i)
+        {
+            os  << "1 " << i << nl;
+        }
+        os  << "POINT_DATA " << x.size() << nl
+            << "SCALARS id int 1" << nl << "LOOKUP_TABLE default" << nl;
+        for (const label t : tag)
+        {
+            os  << t << nl;
+        }
+        os  << "SCALARS diameter double 1" << nl
+            << "LOOKUP_TABLE default" << nl;
+        for (const scalar v : d)
+        {
+            os  << v << nl;
+        }
+        os  << "SCALARS radius double 1" << nl
+            << "LOOKUP_TABLE default" << nl;
+        for (const scalar v : d)
+        {
+            os  << 0.5*v << nl;
+        }
+        os  << "SCALARS density double 1" << nl
+            << "LOOKUP_TABLE default" << nl;
+        for (const scalar v : rho)
+        {
+            os  << v << nl;
+        }
+        os  << "VECTORS velocity double" << nl;
+        for (const vector& v : U)
+        {
+            os  << v.x() << ' ' << v.y() << ' ' << v.z() << nl;
+        }
+        os  << "VECTORS fluidForce double" << nl;
+        for (const vector& v : F)
+        {
+            os  << v.x() << ' ' << v.y() << ' ' << v.z() << nl;
+        }
+    }
+
+    // ParaView's time series of every particle file written so far
+    DynamicList<scalar> times;
+    DynamicList<word> files;
+    for (const fileName& f : readDir(dir, fileName::FILE))
+    {
+        const word name(f.name());
+        if (name.size() > 14 && name.startsWith("particles_"))
+        {
+            const word t(name.substr(10, name.size() - 14));
+            scalar value;
+            if (readScalar(t, value))
+            {
+                times.append(value);
+                files.append(name);
+            }
+        }
+    }
+    labelList order;
+    sortedOrder(times, order);
+
+    OFstream series(runTime.globalPath()/"VTK"/"particles.vtk.series");
+    series
+        << "{" << nl << "  \"file-series-version\" : \"1.0\"," << nl
+        << "  \"files\" : [" << nl;
+    forAll(order, k)
+    {
+        series
+            << "    { \"name\" : \"particles/" << files[order[k]]
+            << "\", \"time\" : " << times[order[k]] << " }"
+            << (k + 1 < order.size() ? "," : "") << nl;
+    }
+    series << "  ]" << nl << "}" << nl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::particleCouplings::DEM::DEM
+(
+    const fvMesh& mesh,
+    const dictionary& couplingDict
+)
+:
+    particleCoupling(mesh, couplingDict),
+    input_(),
+    couplingInterval_(1),
+    logFile_(),
+    dem_(),
+    voidFraction_(),
+    drag_(),
+    forces_(),
+    locator_(mesh),
+    procBb_(Pstream::nProcs()),
+    DeltaMax_(::cbrt(gMax(mesh.V().field()))),
+    unitReach_(0),
+    timeOffset_(0),
+    timeSinceCoupling_(0),
+    stepsSinceCoupling_(0),
+    started_(false),
+    impulseTime_(0),
+    reactionApplied_(Zero),
+    nRemote_(0),
+    nGlobal_(0),
+    nLost_(0),
+    timeDEM_(0),
+    timeMap_(0),
+    timeForces_(0),
+    timeFluid_(0),
+    fluidTimer_()
+{
+    if (!couplingDict.isDict("DEM"))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "'particles DEM;' needs a dictionary DEM { input"
+            << " \"DEM/in.liggghts\"; } in " << couplingDict.name()
+            << exit(FatalIOError);
+    }
+    const dictionary& dict = couplingDict.subDict("DEM");
+
+    demVof::checkKeywords
+    (
+        dict,
+        wordList({"input", "couplingInterval", "log"})
+    );
+
+    if (!dict.found("input"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'input' (the LIGGGHTS input script, e.g."
+            << " \"DEM/in.liggghts\") is missing from " << dict.name()
+            << exit(FatalIOError);
+    }
+
+    input_ = dict.get<fileName>("input").expand();
+    logFile_ =
+        dict.lookupOrDefault<fileName>("log", "DEM/log.liggghts").expand();
+
+    couplingInterval_ = dict.lookupOrDefault<label>("couplingInterval", 1);
+    if (couplingInterval_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "couplingInterval in " << dict.name() << " is "
+            << couplingInterval_ << "; it must be a whole number >= 1"
+            << exit(FatalIOError);
+    }
+
+    const fileName inputPath
+    (
+        input_.isAbsolute() ? input_ : mesh.time().globalPath()/input_
+    );
+    if (!isFile(inputPath))
+    {
+        FatalIOErrorInFunction(dict)
+            << "DEM input '" << input_ << "' (keyword 'input' in "
+            << dict.name() << ") not found: " << inputPath
+            << exit(FatalIOError);
+    }
+
+    // Models
+    voidFraction_ = voidFractionModel::New
+    (
+        couplingDict.subOrEmptyDict("voidFraction")
+    );
+    drag_ = dragModel::New(couplingDict.subOrEmptyDict("drag"));
+
+    const dictionary forcesDict(couplingDict.subOrEmptyDict("forces"));
+    bool hasPressureGradient = false;
+    for (const entry& e : forcesDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(forcesDict)
+                << "Entry '" << e.keyword() << "' of " << forcesDict.name()
+                << " must be a dictionary, e.g. addedMass { Cam 0.5; }"
+                << exit(FatalIOError);
+        }
+        forces_.append(particleForce::New(e.keyword(), e.dict()));
+        hasPressureGradient =
+            hasPressureGradient || e.keyword() == "pressureGradient";
+    }
+    if (!hasPressureGradient)
+    {
+        forces_.append
+        (
+            particleForce::New("pressureGradient", dictionary::null)
+        );
+    }
+
+    unitReach_ = max(mag(voidFraction_->unitPoints()));
+
+    // Every rank's mesh extent, for routing particles
+    procBb_[Pstream::myProcNo()] = locator_.bounds();
+    Pstream::gatherList(procBb_);
+    Pstream::scatterList(procBb_);
+
+    // LIGGGHTS, with the case's DEM input
+    dem_.reset(new liggghtsWrapper(mesh.time().globalPath()/logFile_));
+    dem_->runFile(inputPath);
+
+    checkSetup();
+
+    timeOffset_ = dem_->time() - mesh.time().value();
+
+    Info<< "DEM: LIGGGHTS " << input_ << ", " << dem_->nGlobal()
+        << " particles, DEM time step " << dem_->timeStep()
+        << " s, coupling every " << couplingInterval_ << " CFD step(s),"
+        << " log " << logFile_ << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::particleCouplings::DEM::constrainDeltaT
+(
+    const scalar deltaT
+) const
+{
+    const scalar dtDEM = dem_->timeStep();
+    const scalar n = max(scalar(1), std::floor(deltaT/dtDEM*(1 + 1e-9)));
+    return n*dtDEM;
+}
+
+
+void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
+{
+    clockTime timer;
+
+    if (started_)
+    {
+        timeSinceCoupling_ += mesh_.time().deltaTValue();
+        ++stepsSinceCoupling_;
+
+        if (stepsSinceCoupling_ < couplingInterval_)
+        {
+            // Between couplings the particles stay where they are
+            return;
+        }
+
+        // The fluid force of the interval: its mean over the interval
+        const scalar dtDEM = dem_->timeStep();
+        const scalar n = timeSinceCoupling_/dtDEM;
+        const label nSteps = label(std::round(n));
+
+        if (nSteps < 1 || mag(n - nSteps) > 1e-6*n)
+        {
+            FatalErrorInFunction
+                << "The CFD time since the last coupling, "
+                << timeSinceCoupling_ << " s, is not a whole number of DEM"
+                << " steps of " << dtDEM << " s (" << n << ")." << nl
+                << "    With DEM the time step must stay a multiple of the"
+                << " DEM time step: use 'adjustTimeStep yes' (demVofFoam"
+                << " then chooses it), or a fixed deltaT = n x " << dtDEM
+                << exit(FatalError);
+        }
+
+        dem_->advance(nSteps);
+
+        const scalar drift =
+            dem_->time() - timeOffset_ - mesh_.time().value();
+        if (mag(drift) > 1e-6*dtDEM*nSteps + 1e-12)
+        {
+            FatalErrorInFunction
+                << "LIGGGHTS time " << dem_->time() << " s and CFD time "
+                << mesh_.time().value() << " s (offset " << timeOffset_
+                << " s at the start) have drifted apart by " << drift
+                << " s: does the DEM input run steps of its own?"
+                << exit(FatalError);
+        }
+
+        timeSinceCoupling_ = 0;
+        stepsSinceCoupling_ = 0;
+    }
+
+    timeDEM_ = timer.timeIncrement();
+
+    // The new particles, routed and mapped
+    readParticles();
+    route();
+    locate();
+    started_ = true;
+
+    scalarField& sp = particleFraction.primitiveFieldRef();
+    sp = 0;
+    const scalarField& Vc = mesh_.V();
+    forAll(rCells_, j)
+    {
+        const labelList& cells = rCells_[j];
+        const scalarList& w = rWeights_[j];
+        forAll(cells, k)
+        {
+            sp[cells[k]] += rV_[j]*w[k]/Vc[cells[k]];
+        }
+    }
+    particleFraction.correctBoundaryConditions();
+
+    K_.setSize(tag_.size(), Zero);
+    F_.setSize(tag_.size(), Zero);
+    Fdrag_.setSize(tag_.size(), Zero);
+    impulse_.setSize(tag_.size(), Zero);
+    reaction_.setSize(tag_.size(), Zero);
+
+    timeMap_ = timer.timeIncrement();
+}
+
+
+void Foam::particleCouplings::DEM::setExchange
+(
+    const fluidState& fluid,
+    const volScalarField& epsP,
+    volScalarField& Ksl,
+    volVectorField& KslUp
+)
+{
+    clockTime timer;
+
+    if (stepsSinceCoupling_ == 0)
+    {
+        // The fluid at the particles: weighted averages over their cells
+        List<vector> U(cellAverage(fluid.U));
+        List<vector> props(nRemote_, Zero);
+        forAll(props, j)
+        {
+            const labelList& cells = rCells_[j];
+            const scalarList& w = rWeights_[j];
+            forAll(cells, k)
+            {
+                const label c = cells[k];
+                props[j] +=
+                    w[k]*vector(epsP[c], fluid.rho[c], fluid.mu[c]);
+            }
+        }
+        reverseSum(U);
+        reverseSum(props);
+
+        Uf_ = U;
+        epsP_.setSize(tag_.size());
+        rhoF_.setSize(tag_.size());
+        muF_.setSize(tag_.size());
+
+        forAll(K_, i)
+        {
+            epsP_[i] = props[i].x();
+            rhoF_[i] = props[i].y();
+            muF_[i] = props[i].z();
+
+            K_[i] =
+                found_[i] > 0
+              ? drag_->K
+                (
+                    epsP_[i], d_[i], rhoF_[i], muF_[i], mag(Uf_[i] - Up_[i])
+                )
+              : 0;
+        }
+    }
+
+    // Spread K V_p (and the explicit reaction of the last step) over the
+    // particles' cells
+    scalarField rK(K_);
+    vectorField rReaction(reaction_);
+    distribute(rK);
+    distribute(rReaction);
+    reactionApplied_ = gSum(reaction_);
+    reaction_ = Zero;
+
+    scalarField& Ki = Ksl.primitiveFieldRef();
+    vectorField& KUpi = KslUp.primitiveFieldRef();
+    Ki = 0;
+    KUpi = Zero;
+
+    const scalarField& Vc = mesh_.V();
+    forAll(rCells_, j)
+    {
+        const labelList& cells = rCells_[j];
+        const scalarList& w = rWeights_[j];
+        const scalar KV = rK[j]*rV_[j];
+        forAll(cells, k)
+        {
+            const label c = cells[k];
+            Ki[c] += KV*w[k]/Vc[c];
+            KUpi[c] += (KV*rUp_[j] - rReaction[j])*w[k]/Vc[c];
+        }
+    }
+    Ksl.correctBoundaryConditions();
+    KslUp.correctBoundaryConditions();
+
+    timeForces_ = timer.timeIncrement();
+
+    // The fluid solve starts now
+    fluidTimer_.timeIncrement();
+}
+
+
+void Foam::particleCouplings::DEM::afterFluidSolve
+(
+    const fluidState& fluid,
+    const volScalarField& epsP,
+    const volScalarField& Ksl,
+    const volVectorField& KslUp
+)
+{
+    timeFluid_ = fluidTimer_.timeIncrement();
+    clockTime timer;
+
+    // The solved fluid at the particles
+    List<vector> U(cellAverage(fluid.U));
+    List<vector> gradp(cellAverage(fluid.gradp));
+    reverseSum(U);
+    reverseSum(gradp);
+    Uf_ = U;
+    gradp_ = gradp;
+
+    // Drag: exactly what the fluid received, with the opposite sign
+    forAll(Fdrag_, i)
+    {
+        Fdrag_[i] = V_[i]*K_[i]*(Uf_[i] - Up_[i]);
+    }
+
+    vectorField F(Fdrag_);
+    vectorField reaction(tag_.size(), Zero);
+    const particleForce::state s
+    {
+        tag_, V_, Up_, Uf_, gradp_, rhoF_, mesh_.time().deltaTValue()
+    };
+    for (particleForce& f : forces_)
+    {
+        f.add(s, F, reaction);
+    }
+    forAll(found_, i)
+    {
+        if (!(found_[i] > 0))
+        {
+            F[i] = Zero;
+            reaction[i] = Zero;
+        }
+    }
+    reaction_ += reaction;
+
+    // Mean force over the steps since the last hand-over
+    const scalar dt = mesh_.time().deltaTValue();
+    impulse_ += dt*F;
+    impulseTime_ += dt;
+
+    if (stepsSinceCoupling_ + 1 >= couplingInterval_)
+    {
+        F_ = impulse_/impulseTime_;
+        impulse_ = Zero;
+        impulseTime_ = 0;
+        dem_->setFluidForce(F_);
+    }
+
+    // Momentum balance of the exchange: the fluid received, through Ksl
+    // and KslUp, the drag reversed plus last step's explicit reaction
+    const vector dragParticles = gSum(Fdrag_);
+    const vector totalParticles = gSum(F);
+    const vector dragFluid =
+        gSum
+        (
+            (
+                KslUp.primitiveField()
+              - Ksl.primitiveField()*fluid.U.primitiveField()
+            )*mesh_.V().field()
+        )
+      + reactionApplied_;
+    const scalar scale = max(mag(dragParticles), VSMALL);
+
+    timeForces_ += timer.timeIncrement();
+
+    Info<< "DEM coupling: " << nGlobal_ << " particles";
+    if (nLost_)
+    {
+        Info<< " (" << nLost_ << " outside the mesh)";
+    }
+    Info<< ", min(eps_p) " << gMin(epsP.primitiveField()) << nl
+        << "    fluid force on particles " << totalParticles
+        << " N, drag " << dragParticles << " N" << nl
+        << "    drag on the fluid " << dragFluid
+        << " N, balance |particles + fluid|/|drag| = "
+        << mag(dragParticles + dragFluid)/scale << nl
+        << "    time: DEM " << timeDEM_ << " s, mapping " << timeMap_
+        << " s, forces " << timeForces_ << " s, fluid " << timeFluid_
+        << " s" << endl;
+
+    if (mesh_.time().writeTime())
+    {
+        writeParticles();
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,311 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::particleCouplings::DEM
+
+Description
+    Grains from LIGGGHTS (DEM), in the same process and MPI communicator as
+    the fluid, exchanging drag and the pressure-gradient force with it.
+
+    Start: LIGGGHTS runs the case's DEM input (DEM/in.liggghts); it must
+    use SI units, define fix couple/cfd and couple/cfd/force, and end with
+    a run (run 0 will do) so that the fixes are set up.
+
+    Each coupling (every couplingInterval CFD steps):
+      -# LIGGGHTS advances the DEM steps that span the CFD time since the
+         last coupling (the CFD time step is kept a multiple of the DEM's);
+      -# each rank reads the particles it owns in LIGGGHTS and sends each
+         to the ranks whose part of the mesh its volume can reach (a sparse
+         exchange, no all-to-all gather);
+      -# the void fraction model maps them to the particle solid fraction;
+         the weights of each particle's cells are kept;
+      -# from the fluid at the start of the step, averaged with those
+         weights, the drag law gives K per particle; the fluid gets
+         Ksl (U_p - U) spread with the same weights (implicit Ksl);
+      -# after the fluid solve, the force on each particle is
+         V_p K (U_f - U_p) (U_f the weighted average of the new fluid
+         velocity) plus -V_p grad(p) and the other forces, handed to
+         LIGGGHTS for the next DEM steps.  The fluid received exactly the
+         opposite of the drag; both totals are logged.
+
+    Output: at every write time the particles as legacy VTK in
+    VTK/particles/ (position, velocity, diameter, density, fluid force),
+    with VTK/particles.vtk.series for ParaView.
+
+Usage
+    In constant/couplingProperties:
+    \verbatim
+    particles   DEM;
+
+    DEM
+    {
+        input               "DEM/in.liggghts";  // required
+        couplingInterval    1;      // CFD steps per coupling, >= 1
+        log                 "DEM/log.liggghts"; // default
+    }
+
+    voidFraction    { type divided; minimum 0.1; }
+    drag            { type ErgunWenYu; }
+    forces          { pressureGradient {} }     // default
+    \endverbatim
+
+SourceFiles
+    DEM.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleCouplings_DEM_H
+#define particleCouplings_DEM_H
+
+#include "particleCoupling.H"
+#include "dragModel.H"
+#include "voidFractionModel.H"
+#include "particleForce.H"
+#include "liggghtsWrapper.H"
+#include "cellLocator.H"
+#include "mapDistribute.H"
+#include "PtrList.H"
+#include "Map.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace particleCouplings
+{
+
+/*---------------------------------------------------------------------------*\
+                             Class DEM Declaration
+\*---------------------------------------------------------------------------*/
+
+class DEM
+:
+    public particleCoupling
+{
+    // Private Data
+
+        // Settings
+
+            //- The DEM input script
+            fileName input_;
+
+            //- CFD steps per coupling
+            label couplingInterval_;
+
+            //- LIGGGHTS log
+            fileName logFile_;
+
+
+        // Models
+
+            autoPtr<liggghtsWrapper> dem_;
+            autoPtr<voidFractionModel> voidFraction_;
+            autoPtr<dragModel> drag_;
+            PtrList<particleForce> forces_;
+
+
+        // Mesh
+
+            //- Point location on this rank
+            cellLocator locator_;
+
+            //- Every rank's mesh bounding box
+            List<boundBox> procBb_;
+
+            //- Largest cell length (global), for the spread radius
+            scalar DeltaMax_;
+
+            //- Largest distance of a sub-volume point in the unit ball
+            scalar unitReach_;
+
+
+        // Time
+
+            //- DEM time minus CFD time at the start
+            scalar timeOffset_;
+
+            //- CFD time since the last coupling
+            scalar timeSinceCoupling_;
+
+            //- CFD steps since the last coupling
+            label stepsSinceCoupling_;
+
+            //- Has the first mapping been done?
+            bool started_;
+
+
+        // Particles owned by this rank in LIGGGHTS
+
+            labelList tag_;
+            pointField x_;
+            vectorField Up_;
+            scalarField d_;
+            scalarField rhoP_;
+            scalarField V_;
+
+            //- Fraction of each particle's sub-volumes found in the mesh
+            scalarField found_;
+
+            //- Drag coefficient per unit particle volume
+            scalarField K_;
+
+            //- Fluid state averaged over each particle's cells
+            vectorField Uf_;
+            vectorField gradp_;
+            scalarField epsP_;
+            scalarField rhoF_;
+            scalarField muF_;
+
+            //- Force on each particle, and its drag part
+            vectorField F_;
+            vectorField Fdrag_;
+
+            //- Impulse of the fluid force since the last hand-over to
+            //  LIGGGHTS, and the time it spans
+            vectorField impulse_;
+            scalar impulseTime_;
+
+            //- What the fluid receives back explicitly next step
+            vectorField reaction_;
+
+            //- Total of it given to the fluid this step
+            vector reactionApplied_;
+
+
+        // Particles mapped on this rank (from any rank)
+
+            //- Routing: this rank's particles to the ranks that map them
+            autoPtr<mapDistribute> map_;
+
+            //- Number of particles mapped here
+            label nRemote_;
+
+            //- Their volume and velocity
+            scalarField rV_;
+            vectorField rUp_;
+
+            //- Their cells on this rank and normalised weights
+            labelListList rCells_;
+            List<scalarList> rWeights_;
+
+            //- Cell of each particle's centre at the last coupling, by tag
+            Map<label> lastCell_;
+
+
+        // Statistics of the last coupling
+
+            label nGlobal_;
+            label nLost_;
+            scalar timeDEM_;
+            scalar timeMap_;
+            scalar timeForces_;
+            scalar timeFluid_;
+
+            //- Wall clock of the fluid solve
+            clockTime fluidTimer_;
+
+
+    // Private Member Functions
+
+        //- Read the settings and check them against LIGGGHTS
+        void checkSetup() const;
+
+        //- Read this rank's particles from LIGGGHTS
+        void readParticles();
+
+        //- Route particles to the ranks that map them
+        void route();
+
+        //- Locate the sub-volumes of the routed particles in this mesh
+        void locate();
+
+        //- Sum over the ranks, per particle of this rank
+        template<class Type>
+        void reverseSum(List<Type>& remote) const;
+
+        //- Send per-particle values to the ranks that map them
+        template<class Type>
+        void distribute(List<Type>& local) const;
+
+        //- Weighted average of a cell field over each mapped particle
+        template<class Type>
+        List<Type> cellAverage
+        (
+            const GeometricField<Type, fvPatchField, volMesh>& fld
+        ) const;
+
+        //- Write the particles as VTK
+        void writeParticles() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("DEM");
+
+
+    // Constructors
+
+        //- Construct from the mesh and couplingProperties
+        DEM(const fvMesh& mesh, const dictionary& couplingDict);
+
+
+    //- Destructor
+    virtual ~DEM() = default;
+
+
+    // Member Functions
+
+        virtual bool active() const
+        {
+            return true;
+        }
+
+        virtual bool moving() const
+        {
+            return true;
+        }
+
+        //- CFD time step as a multiple of the DEM time step
+        virtual scalar constrainDeltaT(const scalar deltaT) const;
+
+        virtual void advance(volScalarField& particleFraction);
+
+        virtual void setExchange
+        (
+            const fluidState& fluid,
+            const volScalarField& epsP,
+            volScalarField& Ksl,
+            volVectorField& KslUp
+        );
+
+        virtual void afterFluidSolve
+        (
+            const fluidState& fluid,
+            const volScalarField& epsP,
+            const volScalarField& Ksl,
+            const volVectorField& KslUp
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace particleCouplings
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,174 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "cellLocator.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::label Foam::cellLocator::bin(const point& p) const
+{
+    label idx[3];
+    for (direction k = 0; k < 3; ++k)
+    {
+        const scalar s = (p[k] - bb_.min()[k])/binSize_[k];
+        if (s < 0 || s > nBins_[k])
+        {
+            return -1;
+        }
+        idx[k] = min(label(s), nBins_[k] - 1);
+    }
+    return idx[0] + nBins_[0]*(idx[1] + nBins_[1]*idx[2]);
+}
+
+
+bool Foam::cellLocator::inCell(const point& p, const label celli) const
+{
+    const boundBox& cbb = cellBb_[celli];
+    if (!cbb.contains(p))
+    {
+        return false;
+    }
+    if (isBox_[celli])
+    {
+        return true;
+    }
+    return mesh_.pointInCell(p, celli, polyMesh::FACE_DIAG_TRIS);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cellLocator::cellLocator(const polyMesh& mesh)
+:
+    mesh_(mesh),
+    cellBb_(mesh.nCells()),
+    isBox_(mesh.nCells(), false),
+    bb_(),
+    nBins_(1, 1, 1),
+    binSize_(Zero),
+    binCells_()
+{
+    const scalarField& V = mesh.cellVolumes();
+
+    forAll(cellBb_, celli)
+    {
+        cellBb_[celli] = boundBox
+        (
+            mesh.cells()[celli].points(mesh.faces(), mesh.points()),
+            false
+        );
+        const vector span = cellBb_[celli].span();
+        const scalar bbVol = span.x()*span.y()*span.z();
+        isBox_[celli] = (mag(bbVol - V[celli]) <= 1e-10*bbVol);
+    }
+
+    if (mesh.nCells() == 0)
+    {
+        return;
+    }
+
+    bb_ = boundBox(mesh.points(), false);
+    const vector span = bb_.span();
+
+    // About one cell per bin, along each direction in proportion to the
+    // mean cell extent
+    vector meanCell(Zero);
+    for (const boundBox& cbb : cellBb_)
+    {
+        meanCell += cbb.span();
+    }
+    meanCell /= mesh.nCells();
+
+    for (direction k = 0; k < 3; ++k)
+    {
+        nBins_[k] = max(label(1), label(span[k]/max(meanCell[k], VSMALL)));
+        binSize_[k] = max(span[k], VSMALL)/nBins_[k];
+    }
+
+    // Count, then fill
+    const label nBins = nBins_[0]*nBins_[1]*nBins_[2];
+    labelList nPerBin(nBins, Zero);
+
+    auto range = [&](const boundBox& cbb, label lo[3], label hi[3])
+    {
+        for (direction k = 0; k < 3; ++k)
+        {
+            lo[k] = label((cbb.min()[k] - bb_.min()[k])/binSize_[k]);
+            hi[k] = label((cbb.max()[k] - bb_.min()[k])/binSize_[k]);
+            lo[k] = max(label(0), min(lo[k], nBins_[k] - 1));
+            hi[k] = max(label(0), min(hi[k], nBins_[k] - 1));
+        }
+    };
+
+    forAll(cellBb_, celli)
+    {
+        label lo[3], hi[3];
+        range(cellBb_[celli], lo, hi);
+        for (label k = lo[2]; k <= hi[2]; ++k)
+        for (label j = lo[1]; j <= hi[1]; ++j)
+        for (label i = lo[0]; i <= hi[0]; ++i)
+        {
+            ++nPerBin[i + nBins_[0]*(j + nBins_[1]*k)];
+        }
+    }
+
+    binCells_.setSize(nPerBin);
+    labelList fill(nBins, Zero);
+
+    forAll(cellBb_, celli)
+    {
+        label lo[3], hi[3];
+        range(cellBb_[celli], lo, hi);
+        for (label k = lo[2]; k <= hi[2]; ++k)
+        for (label j = lo[1]; j <= hi[1]; ++j)
+        for (label i = lo[0]; i <= hi[0]; ++i)
+        {
+            const label b = i + nBins_[0]*(j + nBins_[1]*k);
+            binCells_[b][fill[b]++] = celli;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::cellLocator::findCell
+(
+    const point& p,
+    const label seed
+) const
+{
+    if (seed >= 0 && seed < mesh_.nCells() && inCell(p, seed))
+    {
+        return seed;
+    }
+
+    const label b = bin(p);
+    if (b < 0)
+    {
+        return -1;
+    }
+
+    for (const label celli : binCells_[b])
+    {
+        if (inCell(p, celli))
+        {
+            return celli;
+        }
+    }
+
+    return -1;
+}
+
+
+// ************************************************************************* //

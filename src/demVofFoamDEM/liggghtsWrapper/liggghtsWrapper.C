@@ -1,0 +1,391 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+// LIGGGHTS first: its headers must not see OpenFOAM's macros
+#include <mpi.h>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <fstream>
+#include "lammps.h"
+#include "library.h"
+#include "atom.h"
+#include "modify.h"
+#include "fix.h"
+#include "update.h"
+#include "domain.h"
+
+#include "liggghtsWrapper.H"
+#include "Pstream.H"
+#include "OSspecific.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * * Local Data  * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// What the process is doing inside LIGGGHTS, if anything
+bool insideLiggghts = false;
+std::string currentCall;
+std::string currentInput;
+std::string currentLog;
+std::string currentScreen;
+bool reported = false;
+
+void atExitReport()
+{
+    Foam::liggghtsWrapper::reportAbort();
+}
+
+LAMMPS_NS::LAMMPS* asLmp(void* p)
+{
+    return static_cast<LAMMPS_NS::LAMMPS*>(p);
+}
+
+LAMMPS_NS::Fix* dragForceFix(LAMMPS_NS::LAMMPS* lmp)
+{
+    return lmp->modify->find_fix_property
+    (
+        "dragforce", "property/atom", "vector", 0, 0, "demVofFoam", false
+    );
+}
+
+} // End anonymous namespace
+
+
+// LIGGGHTS' Error::one ends with MPI_Abort: report its message first.
+// (Found before the MPI library's, since demVofFoam links this library
+// directly; PMPI_Abort is the MPI profiling interface's real call.)
+extern "C" int MPI_Abort(MPI_Comm comm, int errorcode)
+{
+    Foam::liggghtsWrapper::reportAbort();
+    return PMPI_Abort(comm, errorcode);
+}
+
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+void Foam::liggghtsWrapper::reportAbort()
+{
+    if (!insideLiggghts || reported)
+    {
+        return;
+    }
+    reported = true;
+
+    // LIGGGHTS' own lines starting with ERROR, from this rank's screen
+    std::string message;
+    std::ifstream in(currentScreen.c_str());
+    std::string line;
+    bool keep = false;
+    while (std::getline(in, line))
+    {
+        if (line.compare(0, 5, "ERROR") == 0)
+        {
+            keep = true;
+        }
+        if (keep)
+        {
+            message += "    " + line + "\n";
+        }
+    }
+    if (message.empty())
+    {
+        message = "    (no message on this rank's LIGGGHTS screen)\n";
+    }
+
+    std::fprintf
+    (
+        stderr,
+        "\n--> demVofFoam: LIGGGHTS stopped the run during %s\n"
+        "    DEM input: %s\n"
+        "    LIGGGHTS log: %s, screen: %s\n"
+        "    LIGGGHTS says:\n%s\n",
+        currentCall.c_str(),
+        currentInput.c_str(),
+        currentLog.c_str(),
+        currentScreen.c_str(),
+        message.c_str()
+    );
+    std::fflush(stderr);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::liggghtsWrapper::enter(const string& what) const
+{
+    insideLiggghts = true;
+    currentCall = what;
+    currentInput = input_;
+}
+
+
+void Foam::liggghtsWrapper::leave() const
+{
+    insideLiggghts = false;
+    std::fflush(asLmp(lmp_)->screen);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::liggghtsWrapper::liggghtsWrapper(const fileName& logFile)
+:
+    lmp_(nullptr),
+    ownMPI_(false),
+    logFile_(logFile),
+    screenFile_(),
+    input_()
+{
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised)
+    {
+        int argc = 0;
+        char** argv = nullptr;
+        MPI_Init(&argc, &argv);
+        ownMPI_ = true;
+    }
+
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+
+    mkDir(logFile_.path());
+    screenFile_ = logFile_ + ".screen";
+    if (rank > 0)
+    {
+        screenFile_ += "." + Foam::name(rank);
+    }
+
+    currentLog = logFile_;
+    currentScreen = screenFile_;
+    std::atexit(atExitReport);
+
+    const std::string log(logFile_);
+    const char* args[] =
+    {
+        "liggghts", "-log", log.c_str(), "-screen", "none", "-echo", "log"
+    };
+
+    enter("start-up");
+    lammps_open(7, const_cast<char**>(args), MPI_COMM_WORLD, &lmp_);
+
+    // A screen on every rank, to a file: LIGGGHTS writes its error
+    // messages there (Error::one only there)
+    LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
+    lmp->screen = std::fopen(std::string(screenFile_).c_str(), "w");
+    leave();
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::liggghtsWrapper::~liggghtsWrapper()
+{
+    if (lmp_)
+    {
+        LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
+        FILE* screen = lmp->screen;
+        lmp->screen = nullptr;
+        lammps_close(lmp_);
+        if (screen)
+        {
+            std::fclose(screen);
+        }
+        lmp_ = nullptr;
+    }
+
+    if (ownMPI_)
+    {
+        int finalised = 0;
+        MPI_Finalized(&finalised);
+        if (!finalised)
+        {
+            MPI_Finalize();
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::liggghtsWrapper::runFile(const fileName& input)
+{
+    input_ = input;
+    enter("the DEM input script");
+    lammps_file(lmp_, const_cast<char*>(std::string(input).c_str()));
+    leave();
+}
+
+
+void Foam::liggghtsWrapper::command(const string& cmd)
+{
+    enter("the command '" + cmd + "'");
+    lammps_command(lmp_, const_cast<char*>(cmd.c_str()));
+    leave();
+}
+
+
+void Foam::liggghtsWrapper::advance(const label nSteps)
+{
+    if (nSteps > 0)
+    {
+        const std::string cmd
+        (
+            "run " + std::to_string(nSteps) + " pre no post no"
+        );
+        enter("a DEM run of " + Foam::name(nSteps) + " steps");
+        lammps_command(lmp_, const_cast<char*>(cmd.c_str()));
+        leave();
+    }
+}
+
+
+void Foam::liggghtsWrapper::writeRestart(const fileName& file)
+{
+    command("write_restart " + file);
+}
+
+
+Foam::scalar Foam::liggghtsWrapper::timeStep() const
+{
+    return asLmp(lmp_)->update->dt;
+}
+
+
+int64_t Foam::liggghtsWrapper::step() const
+{
+    return asLmp(lmp_)->update->ntimestep;
+}
+
+
+Foam::scalar Foam::liggghtsWrapper::time() const
+{
+    const LAMMPS_NS::Update* u = asLmp(lmp_)->update;
+    return u->atime + (u->ntimestep - u->atimestep)*u->dt;
+}
+
+
+Foam::word Foam::liggghtsWrapper::units() const
+{
+    const char* style = asLmp(lmp_)->update->unit_style;
+    return word(style ? style : "");
+}
+
+
+Foam::label Foam::liggghtsWrapper::nGlobal() const
+{
+    return label(asLmp(lmp_)->atom->natoms);
+}
+
+
+Foam::label Foam::liggghtsWrapper::nLocal() const
+{
+    return asLmp(lmp_)->atom->nlocal;
+}
+
+
+Foam::boundBox Foam::liggghtsWrapper::box() const
+{
+    const LAMMPS_NS::Domain* d = asLmp(lmp_)->domain;
+    return boundBox
+    (
+        point(d->boxlo[0], d->boxlo[1], d->boxlo[2]),
+        point(d->boxhi[0], d->boxhi[1], d->boxhi[2])
+    );
+}
+
+
+bool Foam::liggghtsWrapper::hasFluidForce() const
+{
+    return dragForceFix(asLmp(lmp_)) != nullptr;
+}
+
+
+bool Foam::liggghtsWrapper::hasCoupling() const
+{
+    return asLmp(lmp_)->modify->find_fix_style_strict("couple/cfd", 0)
+        != nullptr;
+}
+
+
+void Foam::liggghtsWrapper::localParticles
+(
+    labelList& tag,
+    pointField& x,
+    vectorField& U,
+    scalarField& d,
+    scalarField& rho
+) const
+{
+    const LAMMPS_NS::Atom* atom = asLmp(lmp_)->atom;
+    const label n = atom->nlocal;
+
+    tag.setSize(n);
+    x.setSize(n);
+    U.setSize(n);
+    d.setSize(n);
+    rho.setSize(n);
+
+    for (label i = 0; i < n; ++i)
+    {
+        tag[i] = atom->tag[i];
+        x[i] = point(atom->x[i][0], atom->x[i][1], atom->x[i][2]);
+        U[i] = vector(atom->v[i][0], atom->v[i][1], atom->v[i][2]);
+        d[i] = 2*atom->radius[i];
+        rho[i] = atom->density[i];
+    }
+}
+
+
+void Foam::liggghtsWrapper::setFluidForce(const vectorField& F)
+{
+    LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
+    LAMMPS_NS::Atom* atom = lmp->atom;
+    LAMMPS_NS::Fix* fix = dragForceFix(lmp);
+
+    if (!fix)
+    {
+        FatalErrorInFunction
+            << "The DEM input " << input_ << " has no fix couple/cfd/force:"
+            << " LIGGGHTS cannot receive the fluid force"
+            << exit(FatalError);
+    }
+
+    if (F.size() != atom->nlocal)
+    {
+        FatalErrorInFunction
+            << "Fluid force for " << F.size() << " particles but LIGGGHTS"
+            << " owns " << atom->nlocal << " on this rank"
+            << abort(FatalError);
+    }
+
+    double** dragforce = fix->array_atom;
+    double** f = atom->f;
+
+    forAll(F, i)
+    {
+        for (direction k = 0; k < 3; ++k)
+        {
+            // The force of the last DEM step included the old value
+            f[i][k] += F[i][k] - dragforce[i][k];
+            dragforce[i][k] = F[i][k];
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,189 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::liggghtsWrapper
+
+Description
+    The one interface to LIGGGHTS: an instance created through LIGGGHTS'
+    library interface on the solver's MPI communicator (MPI_COMM_WORLD; MPI
+    is initialised here for a serial run), in the same process.  The only
+    code of demVofFoam that includes LIGGGHTS headers; everything it hands
+    out is an OpenFOAM container.
+
+    Particles are read and forces written for the atoms this rank owns in
+    LIGGGHTS (no gather of all particles to every rank).  The fluid force is
+    the per-atom property "dragforce" that LIGGGHTS' fix couple/cfd/force
+    adds at every DEM step; when it is replaced, the atoms' current force is
+    corrected by the same difference, so that the first half-step of the
+    next DEM run uses the new value and the impulse over n DEM steps is
+    exactly n dt_DEM F.
+
+    LIGGGHTS ends the process on an error.  Its message, which LIGGGHTS
+    writes to its screen (here a file per rank next to its log), is copied
+    to the solver's standard error before the process ends, with the DEM
+    input and log to look at.
+
+SourceFiles
+    liggghtsWrapper.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef liggghtsWrapper_H
+#define liggghtsWrapper_H
+
+#include "fileName.H"
+#include "pointField.H"
+#include "labelList.H"
+#include "scalarField.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class liggghtsWrapper Declaration
+\*---------------------------------------------------------------------------*/
+
+class liggghtsWrapper
+{
+    // Private Data
+
+        //- The LIGGGHTS instance (LAMMPS_NS::LAMMPS*)
+        void* lmp_;
+
+        //- MPI was initialised here (serial run)
+        bool ownMPI_;
+
+        //- LIGGGHTS' log file (rank 0)
+        fileName logFile_;
+
+        //- LIGGGHTS' screen output on this rank
+        fileName screenFile_;
+
+        //- The DEM input being run, for messages
+        fileName input_;
+
+
+    // Private Member Functions
+
+        //- The LIGGGHTS instance
+        void* lmp() const
+        {
+            return lmp_;
+        }
+
+        //- Mark the calls into LIGGGHTS, for the error report
+        void enter(const string& what) const;
+        void leave() const;
+
+
+public:
+
+    // Constructors
+
+        //- Create LIGGGHTS; its log goes to logFile
+        explicit liggghtsWrapper(const fileName& logFile);
+
+        //- No copy construct
+        liggghtsWrapper(const liggghtsWrapper&) = delete;
+
+        //- No copy assignment
+        void operator=(const liggghtsWrapper&) = delete;
+
+
+    //- Destructor: close LIGGGHTS (and MPI if it was started here)
+    ~liggghtsWrapper();
+
+
+    // Member Functions
+
+        // Driving LIGGGHTS
+
+            //- Run an input script
+            void runFile(const fileName& input);
+
+            //- Run one command
+            void command(const string& cmd);
+
+            //- Advance n DEM steps (no set-up or summary between couplings)
+            void advance(const label nSteps);
+
+            //- Write a LIGGGHTS restart file (all ranks call)
+            void writeRestart(const fileName& file);
+
+
+        // State
+
+            //- DEM time step [s]
+            scalar timeStep() const;
+
+            //- DEM step count
+            int64_t step() const;
+
+            //- DEM time [s]
+            scalar time() const;
+
+            //- Unit style ("si" required)
+            word units() const;
+
+            //- Global number of particles
+            label nGlobal() const;
+
+            //- Number of particles owned by this rank
+            label nLocal() const;
+
+            //- The simulation box
+            boundBox box() const;
+
+            //- Is the fluid-force property of couple/cfd/force there?
+            bool hasFluidForce() const;
+
+            //- Is fix couple/cfd there?
+            bool hasCoupling() const;
+
+
+        // Particle data of this rank (LIGGGHTS' local order, unchanged
+        // until the next advance)
+
+            //- Tags, positions, velocities, diameters, densities
+            void localParticles
+            (
+                labelList& tag,
+                pointField& x,
+                vectorField& U,
+                scalarField& d,
+                scalarField& rho
+            ) const;
+
+            //- Set the fluid force on the local particles
+            void setFluidForce(const vectorField& F);
+
+
+        // Error report (called on process exit or MPI_Abort)
+
+            //- Print LIGGGHTS' error message if the process ends inside
+            //  a call to LIGGGHTS
+            static void reportAbort();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,75 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "voidFractionModel.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(voidFractionModel, 0);
+    defineRunTimeSelectionTable(voidFractionModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::voidFractionModel::setBallPoints
+(
+    const label nShells,
+    const label nDirections
+)
+{
+    const label nPieces = 1 + nShells*nDirections;
+
+    unitPoints_.setSize(nPieces);
+    fractions_.setSize(nPieces, 1.0/nPieces);
+
+    unitPoints_[0] = Zero;
+
+    const scalar golden = constant::mathematical::pi*(3 - ::sqrt(5.0));
+
+    label pointi = 1;
+    for (label shell = 1; shell <= nShells; ++shell)
+    {
+        // Shell between the balls holding (1 + (shell-1) n) and
+        // (1 + shell n) pieces; the point at its median radius
+        const scalar vIn = scalar(1 + (shell - 1)*nDirections)/nPieces;
+        const scalar vOut = scalar(1 + shell*nDirections)/nPieces;
+        const scalar radius = ::cbrt(0.5*(vIn + vOut));
+
+        // Spiral points on the sphere, turned from shell to shell
+        const scalar turn = shell*golden/nShells;
+        for (label k = 0; k < nDirections; ++k)
+        {
+            const scalar z = 1 - (2*k + 1.0)/nDirections;
+            const scalar rho = ::sqrt(max(0.0, 1 - z*z));
+            const scalar phi = k*golden + turn;
+            unitPoints_[pointi++] =
+                radius*vector(rho*::cos(phi), rho*::sin(phi), z);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::voidFractionModel::voidFractionModel(const dictionary&)
+:
+    unitPoints_(1, Zero),
+    fractions_(1, 1.0)
+{}
+
+
+// ************************************************************************* //

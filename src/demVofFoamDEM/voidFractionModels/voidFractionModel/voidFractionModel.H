@@ -1,0 +1,160 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::voidFractionModel
+
+Description
+    Run-time selectable mapping of particles to the particle solid fraction
+    of the cells.
+
+    A model represents a particle of radius r at x by sub-volume points
+    x + R(r, Delta) p_k, each carrying the volume fraction f_k (sum 1), with
+    p_k a fixed set of points in the unit ball and Delta the length of the
+    cell that holds the centre.  A point goes to the cell it falls in; the
+    fractions of the points found anywhere in the mesh (all ranks) are
+    renormalised, so the volume of every particle whose centre is in the
+    mesh is mapped exactly, and points that fall outside (into a wall) give
+    their share to the rest.  The same weights average the fluid velocity,
+    void fraction, density, viscosity and pressure gradient seen by the
+    particle, and spread its drag over the cells, so the fluid receives
+    exactly the opposite of the drag on the particles.
+
+    Models: centre (all at the centre), divided (the sphere itself cut
+    into 29 equal parts), kernel (the volume spread uniformly over a larger
+    sphere, for particles as large as cells or larger).
+
+    The sub-volume point set of nShells equal-volume shells around a
+    central ball, nDirections points per shell on a spiral of the sphere
+    rotated from shell to shell, each point at the median radius of its
+    shell, is shared by the models.
+
+SourceFiles
+    voidFractionModel.C
+    voidFractionModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef voidFractionModel_H
+#define voidFractionModel_H
+
+#include "dictionary.H"
+#include "pointField.H"
+#include "scalarField.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class voidFractionModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class voidFractionModel
+{
+protected:
+
+    // Protected Data
+
+        //- Sub-volume points in the unit ball
+        pointField unitPoints_;
+
+        //- Their volume fractions (sum 1)
+        scalarField fractions_;
+
+
+    // Protected Member Functions
+
+        //- Equal-volume points: a central ball and nShells shells of
+        //  nDirections points each
+        void setBallPoints(const label nShells, const label nDirections);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("voidFractionModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            voidFractionModel,
+            dictionary,
+            (const dictionary& dict),
+            (dict)
+        );
+
+
+    // Constructors
+
+        //- Construct from the voidFraction dictionary
+        explicit voidFractionModel(const dictionary& dict);
+
+        //- No copy construct
+        voidFractionModel(const voidFractionModel&) = delete;
+
+        //- No copy assignment
+        void operator=(const voidFractionModel&) = delete;
+
+
+    // Selectors
+
+        //- Select from the "type" entry (default divided)
+        static autoPtr<voidFractionModel> New(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~voidFractionModel() = default;
+
+
+    // Member Functions
+
+        //- Sub-volume points in the unit ball
+        const pointField& unitPoints() const
+        {
+            return unitPoints_;
+        }
+
+        //- Their volume fractions
+        const scalarField& fractions() const
+        {
+            return fractions_;
+        }
+
+        //- Radius over which the volume of a particle of radius r is
+        //  spread, in a cell of length Delta
+        virtual scalar spreadRadius
+        (
+            const scalar r,
+            const scalar Delta
+        ) const = 0;
+
+        //- Largest particle diameter, in cell lengths, the model is meant
+        //  for
+        virtual scalar maxDiameterRatio() const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
