@@ -25,7 +25,7 @@
             fvc::reconstruct
             (
                 (
-                    epsf
+                    epsfForce
                    *(
                         mixture.surfaceTensionForce()
                       - ghf*fvc::snGrad(rho)

@@ -49,8 +49,11 @@ if (solids.active() && !phiOnFile)
     phi = solids.facePorosity(phi)*phi;
 }
 
-// Face porosity of the current time step
+// Face porosity of the current time step: of the fluid flux (the selected
+// model), and of the face forces -eps grad(p), eps rho g, eps F_st (linear,
+// the counterpart of the particles' -V_p grad(p))
 surfaceScalarField epsf("epsf", solids.facePorosity(phi));
+surfaceScalarField epsfForce("epsfForce", solids.forcePorosity());
 
 
 Info<< "Reading transportProperties\n" << endl;

@@ -23,7 +23,7 @@
     // porosity like the pressure gradient; the explicit particle drag
     surfaceScalarField phig
     (
-        epsf
+        epsfForce
        *(
             mixture.surfaceTensionForce()
           - ghf*fvc::snGrad(rho)
@@ -38,12 +38,12 @@
     phiHbyA += phig;
 
     // Update the pressure BCs to ensure flux consistency
-    const surfaceScalarField epsRAUf("epsRAUf", epsf*rAUf);
+    const surfaceScalarField epsRAUf("epsRAUf", epsfForce*rAUf);
     constrainPressure(p_rgh, U, phiHbyA, epsRAUf);
 
     // Fluid-volume flux and the pressure-equation coefficient
     const surfaceScalarField phiHbyAf("phiHbyAf", epsf*phiHbyA);
-    const surfaceScalarField rAUff("rAUf", epsf*epsf*rAUf);
+    const surfaceScalarField rAUff("rAUf", epsf*epsfForce*rAUf);
 
     while (pimple.correctNonOrthogonal())
     {

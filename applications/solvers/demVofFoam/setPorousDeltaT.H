@@ -10,7 +10,7 @@ if (adjustTimeStep)
 
     const scalar deltaT = min(deltaTFact*runTime.deltaTValue(), maxDeltaT);
 
-    if (solids.exchange())
+    if (solids.constrainsDeltaT())
     {
         // A multiple of the DEM step, write times not forced (adjusting
         // to them would break the multiple)

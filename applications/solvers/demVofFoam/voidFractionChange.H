@@ -6,6 +6,7 @@
 if (solids.active())
 {
     epsf = solids.facePorosity(phi);
+    epsfForce = solids.forcePorosity();
 }
 
 if (solids.changing())

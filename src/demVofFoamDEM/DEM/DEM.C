@@ -20,6 +20,8 @@ License
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
 #include "flipOp.H"
+#include "coupledPolyPatch.H"
+#include "HashSet.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -133,6 +135,109 @@ void Foam::particleCouplings::DEM::checkSetup() const
 }
 
 
+bool Foam::particleCouplings::DEM::meets
+(
+    const boundBox& bb,
+    const point& x,
+    const scalar R
+)
+{
+    if (bb.empty())
+    {
+        return false;
+    }
+    for (direction k = 0; k < 3; ++k)
+    {
+        if (x[k] < bb.min()[k] - R || x[k] > bb.max()[k] + R)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+void Foam::particleCouplings::DEM::findImages()
+{
+    // Translation vectors of the cyclic patches (either side, either sign)
+    DynamicList<vector> shifts;
+    const scalar tol = 1e-9*mag(meshBb_.span());
+
+    auto addShift = [&](const vector& t)
+    {
+        if (mag(t) < tol)
+        {
+            return;
+        }
+        for (const vector& s : shifts)
+        {
+            if (mag(s - t) < tol || mag(s + t) < tol)
+            {
+                return;
+            }
+        }
+        shifts.append(t);
+    };
+
+    bool rotational = false;
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (isA<coupledPolyPatch>(pp) && pp.size())
+        {
+            const coupledPolyPatch& cpp = refCast<const coupledPolyPatch>(pp);
+            if (!cpp.parallel())
+            {
+                rotational = true;
+            }
+            else if (cpp.separated())
+            {
+                addShift(cpp.separation()[0]);
+            }
+        }
+    }
+
+    // The same set on every rank
+    List<List<vector>> allShifts(Pstream::nProcs());
+    allShifts[Pstream::myProcNo()] = shifts;
+    Pstream::gatherList(allShifts);
+    Pstream::scatterList(allShifts);
+    shifts.clear();
+    for (const List<vector>& l : allShifts)
+    {
+        for (const vector& t : l)
+        {
+            addShift(t);
+        }
+    }
+    rotational = returnReduce(rotational, orOp<bool>());
+
+    if (rotational)
+    {
+        WarningInFunction
+            << "Rotational cyclic patches: particles near them are mapped"
+            << " on this side only" << endl;
+    }
+
+    // All combinations of -1, 0, +1 of each shift; the zero shift first
+    images_ = List<vector>(1, Zero);
+    for (const vector& t : shifts)
+    {
+        const label n = images_.size();
+        for (label i = 0; i < n; ++i)
+        {
+            images_.append(images_[i] + t);
+            images_.append(images_[i] - t);
+        }
+    }
+
+    if (shifts.size())
+    {
+        Info<< "DEM: " << shifts.size() << " periodic direction(s), shifts "
+            << shifts << endl;
+    }
+}
+
+
 void Foam::particleCouplings::DEM::readParticles()
 {
     dem_->localParticles(tag_, x_, Up_, d_, rhoP_);
@@ -172,36 +277,33 @@ void Foam::particleCouplings::DEM::route()
 
     List<DynamicList<label>> send(nProcs);
 
+    labelHashSet destinations;
+
     forAll(x_, i)
     {
         const scalar reach =
-            unitReach_*voidFraction_->spreadRadius(0.5*d_[i], DeltaMax_)
-          + SMALL*DeltaMax_;
+            voidFraction_->reach(0.5*d_[i], DeltaMax_) + SMALL*DeltaMax_;
 
-        forAll(procBb_, proci)
+        destinations.clear();
+        for (const vector& shift : images_)
         {
-            const boundBox& bb = procBb_[proci];
-            if (bb.empty())
+            const point xi(x_[i] + shift);
+            if (!meets(meshBb_, xi, reach))
             {
                 continue;
             }
-            bool near = true;
-            for (direction k = 0; k < 3; ++k)
+            forAll(procBb_, proci)
             {
-                if
-                (
-                    x_[i][k] < bb.min()[k] - reach
-                 || x_[i][k] > bb.max()[k] + reach
-                )
+                if (meets(procBb_[proci], xi, reach))
                 {
-                    near = false;
-                    break;
+                    destinations.insert(proci);
                 }
             }
-            if (near)
-            {
-                send[proci].append(i);
-            }
+        }
+
+        for (const label proci : destinations.sortedToc())
+        {
+            send[proci].append(i);
         }
     }
 
@@ -243,27 +345,27 @@ void Foam::particleCouplings::DEM::locate()
     distribute(rUp_);
     rV_ = (constant::mathematical::pi/6.0)*pow3(rd);
 
-    const pointField& unit = voidFraction_->unitPoints();
-    const scalarField& frac = voidFraction_->fractions();
     const scalarField& Vc = mesh_.V();
     const scalar maxRatio = voidFraction_->maxDiameterRatio();
 
     rCells_.setSize(nRemote_);
     rWeights_.setSize(nRemote_);
-    scalarField rFound(nRemote_, Zero);
+
+    // Per mapped particle: the sum of its raw weights here, and whether its
+    // centre is in this rank's mesh
+    List<vector> rFound(nRemote_, Zero);
 
     Map<label> newLastCell(2*nRemote_ + 1);
     label nTooLarge = 0;
     scalar worstRatio = 0;
 
-    DynamicList<label> cells(unit.size());
-    DynamicList<scalar> weights(unit.size());
+    DynamicList<label> cells(64);
+    DynamicList<scalar> weights(64);
+    DynamicList<label> imageCells(64);
+    DynamicList<scalar> imageWeights(64);
 
     forAll(rx, j)
     {
-        cells.clear();
-        weights.clear();
-
         const scalar r = 0.5*rd[j];
         const scalar R = voidFraction_->spreadRadius(r, DeltaMax_);
 
@@ -282,47 +384,44 @@ void Foam::particleCouplings::DEM::locate()
             }
         }
 
-        // All sub-volumes in the centre's cell: an axis-aligned cell that
-        // holds the whole spread sphere
-        if
-        (
-            c0 >= 0
-         && locator_.isBox(c0)
-         && locator_.cellBox(c0).contains(rx[j] - vector::one*R*unitReach_)
-         && locator_.cellBox(c0).contains(rx[j] + vector::one*R*unitReach_)
-        )
-        {
-            cells.append(c0);
-            weights.append(1);
-        }
-        else
-        {
-            label seed = c0;
-            forAll(unit, k)
-            {
-                const label c = locator_.findCell(rx[j] + R*unit[k], seed);
-                if (c < 0)
-                {
-                    continue;
-                }
-                seed = c;
+        // The particle and its periodic images that reach this mesh
+        DynamicList<label>& allCells = imageCells;
+        DynamicList<scalar>& allWeights = imageWeights;
+        allCells.clear();
+        allWeights.clear();
 
-                const label pos = cells.find(c);
+        const scalar reach = voidFraction_->reach(r, DeltaMax_);
+        forAll(images_, imagei)
+        {
+            const point xi(rx[j] + images_[imagei]);
+            if (!meets(locator_.bounds(), xi, reach))
+            {
+                continue;
+            }
+
+            voidFraction_->cellWeights
+            (
+                locator_, xi, R, (imagei == 0 ? c0 : -1), cells, weights
+            );
+
+            forAll(cells, k)
+            {
+                const label pos = allCells.find(cells[k]);
                 if (pos < 0)
                 {
-                    cells.append(c);
-                    weights.append(frac[k]);
+                    allCells.append(cells[k]);
+                    allWeights.append(weights[k]);
                 }
                 else
                 {
-                    weights[pos] += frac[k];
+                    allWeights[pos] += weights[k];
                 }
             }
         }
 
-        rCells_[j] = cells;
-        rWeights_[j] = weights;
-        rFound[j] = sum(weights);
+        rCells_[j] = allCells;
+        rWeights_[j] = allWeights;
+        rFound[j] = vector(sum(allWeights), (c0 >= 0 ? 1 : 0), 0);
     }
 
     lastCell_.transfer(newLastCell);
@@ -341,22 +440,35 @@ void Foam::particleCouplings::DEM::locate()
             << "4 cell lengths), or a coarser mesh" << exit(FatalError);
     }
 
-    // Total found fraction of every particle over the ranks, renormalised
-    scalarField found(rFound);
+    // Totals of every particle over the ranks; its weights renormalised.
+    // A particle whose centre no rank holds is outside the fluid mesh and
+    // gets nothing.
+    List<vector> found(rFound);
     reverseSum(found);
-    found_ = found;
+
+    found_.setSize(tag_.size());
+    forAll(found_, i)
+    {
+        found_[i] = (found[i].y() > 0 ? found[i].x() : 0);
+    }
 
     scalarField rTotal(found_);
     distribute(rTotal);
 
     forAll(rWeights_, j)
     {
+        scalarList& w = rWeights_[j];
         if (rTotal[j] > 0)
         {
-            for (scalar& w : rWeights_[j])
+            for (scalar& wk : w)
             {
-                w /= rTotal[j];
+                wk /= rTotal[j];
             }
+        }
+        else
+        {
+            rCells_[j].clear();
+            w.clear();
         }
     }
 
@@ -555,7 +667,8 @@ Foam::particleCouplings::DEM::DEM
     locator_(mesh),
     procBb_(Pstream::nProcs()),
     DeltaMax_(::cbrt(gMax(mesh.V().field()))),
-    unitReach_(0),
+    images_(1, Zero),
+    meshBb_(mesh.points(), true),
     timeOffset_(0),
     timeSinceCoupling_(0),
     stepsSinceCoupling_(0),
@@ -649,7 +762,7 @@ Foam::particleCouplings::DEM::DEM
         );
     }
 
-    unitReach_ = max(mag(voidFraction_->unitPoints()));
+    findImages();
 
     // Every rank's mesh extent, for routing particles
     procBb_[Pstream::myProcNo()] = locator_.bounds();

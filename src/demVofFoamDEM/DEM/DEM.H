@@ -125,8 +125,12 @@ class DEM
             //- Largest cell length (global), for the spread radius
             scalar DeltaMax_;
 
-            //- Largest distance of a sub-volume point in the unit ball
-            scalar unitReach_;
+            //- Periodic images: the zero shift first, then the shifts of
+            //  the translational cyclic patches and their combinations
+            List<vector> images_;
+
+            //- Bounding box of the whole mesh
+            boundBox meshBb_;
 
 
         // Time
@@ -220,6 +224,12 @@ class DEM
         //- Read the settings and check them against LIGGGHTS
         void checkSetup() const;
 
+        //- The periodic shifts of the mesh's translational cyclic patches
+        void findImages();
+
+        //- Does the ball (x, R) meet the box?
+        static bool meets(const boundBox& bb, const point& x, const scalar R);
+
         //- Read this rank's particles from LIGGGHTS
         void readParticles();
 
@@ -272,6 +282,11 @@ public:
         }
 
         virtual bool moving() const
+        {
+            return true;
+        }
+
+        virtual bool constrainsDeltaT() const
         {
             return true;
         }

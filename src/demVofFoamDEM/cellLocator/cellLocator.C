@@ -56,7 +56,9 @@ Foam::cellLocator::cellLocator(const polyMesh& mesh)
     bb_(),
     nBins_(1, 1, 1),
     binSize_(Zero),
-    binCells_()
+    binCells_(),
+    mark_(mesh.nCells(), -1),
+    query_(0)
 {
     const scalarField& V = mesh.cellVolumes();
 
@@ -168,6 +170,55 @@ Foam::label Foam::cellLocator::findCell
     }
 
     return -1;
+}
+
+
+void Foam::cellLocator::cellsNear
+(
+    const point& p,
+    const scalar R,
+    DynamicList<label>& cells
+) const
+{
+    cells.clear();
+    if (mesh_.nCells() == 0)
+    {
+        return;
+    }
+    ++query_;
+
+    label lo[3], hi[3];
+    for (direction k = 0; k < 3; ++k)
+    {
+        lo[k] = label(std::floor((p[k] - R - bb_.min()[k])/binSize_[k]));
+        hi[k] = label(std::floor((p[k] + R - bb_.min()[k])/binSize_[k]));
+        lo[k] = max(label(0), lo[k]);
+        hi[k] = min(nBins_[k] - 1, hi[k]);
+        if (lo[k] > hi[k])
+        {
+            return;
+        }
+    }
+
+    const pointField& cc = mesh_.cellCentres();
+    const scalar R2 = sqr(R);
+
+    for (label k = lo[2]; k <= hi[2]; ++k)
+    for (label j = lo[1]; j <= hi[1]; ++j)
+    for (label i = lo[0]; i <= hi[0]; ++i)
+    {
+        for (const label celli : binCells_[i + nBins_[0]*(j + nBins_[1]*k)])
+        {
+            if (mark_[celli] != query_)
+            {
+                mark_[celli] = query_;
+                if (magSqr(cc[celli] - p) < R2)
+                {
+                    cells.append(celli);
+                }
+            }
+        }
+    }
 }
 
 

@@ -62,6 +62,10 @@ class cellLocator
         //- Cells whose bounding box meets each bin
         CompactListList<label> binCells_;
 
+        //- Marks of the last query of cellsNear, to list each cell once
+        mutable labelList mark_;
+        mutable label query_;
+
 
     // Private Member Functions
 
@@ -85,6 +89,14 @@ public:
         //- The cell holding p, or -1 if p is not in this rank's mesh
         label findCell(const point& p, const label seed = -1) const;
 
+        //- Cells of this rank whose centre is within distance R of p
+        void cellsNear
+        (
+            const point& p,
+            const scalar R,
+            DynamicList<label>& cells
+        ) const;
+
         //- Bounding box of a cell
         const boundBox& cellBox(const label celli) const
         {
@@ -95,6 +107,12 @@ public:
         bool isBox(const label celli) const
         {
             return isBox_[celli];
+        }
+
+        //- The mesh
+        const polyMesh& mesh() const
+        {
+            return mesh_;
         }
 
         //- Bounding box of this rank's mesh

@@ -85,6 +85,9 @@ void Foam::liggghtsWrapper::reportAbort()
     }
     reported = true;
 
+    // LIGGGHTS' screen and log are buffered: flush every stream first
+    std::fflush(nullptr);
+
     // LIGGGHTS' own lines starting with ERROR, from this rank's screen
     std::string message;
     std::ifstream in(currentScreen.c_str());

@@ -14,6 +14,7 @@ License
 #include "solidPhase.H"
 #include "checkKeywords.H"
 #include "zeroGradientFvPatchFields.H"
+#include "linear.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -300,6 +301,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::solidPhase::facePorosity
 ) const
 {
     return faceModel_->interpolate(voidFraction_, phi);
+}
+
+
+Foam::tmp<Foam::surfaceScalarField> Foam::solidPhase::forcePorosity() const
+{
+    return linearInterpolate(voidFraction_);
 }
 
 

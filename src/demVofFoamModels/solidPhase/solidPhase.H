@@ -217,6 +217,12 @@ public:
 
         // Evolution
 
+            //- Does the particle coupling restrict the CFD time step?
+            bool constrainsDeltaT() const
+            {
+                return particles_->constrainsDeltaT();
+            }
+
             //- The CFD time step the particle coupling allows
             scalar constrainDeltaT(const scalar deltaT) const
             {
@@ -231,6 +237,10 @@ public:
             (
                 const surfaceScalarField& phi
             ) const;
+
+            //- Face porosity of the momentum face forces (pressure,
+            //  gravity, surface tension): linear interpolation of eps
+            tmp<surfaceScalarField> forcePorosity() const;
 
             //- Drag for the coming fluid solve
             void setExchange(const fluidState& fluid);

@@ -34,9 +34,11 @@ Foam::particleForces::pressureGradient::pressureGradient
     const dictionary& dict
 )
 :
-    particleForce(dict)
+    particleForce(dict),
+    relax_(demVof::readBounded(dict, "relaxation", 0.5, 0, 1, false, true)),
+    F0_()
 {
-    demVof::checkKeywords(dict, wordList());
+    demVof::checkKeywords(dict, wordList({"relaxation"}));
 }
 
 
@@ -49,7 +51,23 @@ void Foam::particleForces::pressureGradient::add
     vectorField&
 )
 {
-    F -= s.volume*s.gradp;
+    Map<vector> F0(2*s.tag.size());
+
+    forAll(s.tag, i)
+    {
+        vector f = -s.volume[i]*s.gradp[i];
+
+        const auto old = F0_.cfind(s.tag[i]);
+        if (old.found())
+        {
+            f = *old + relax_*(f - *old);
+        }
+
+        F0.insert(s.tag[i], f);
+        F[i] += f;
+    }
+
+    F0_.transfer(F0);
 }
 
 

@@ -34,6 +34,7 @@ SourceFiles
 #define particleForces_pressureGradient_H
 
 #include "particleForce.H"
+#include "Map.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -50,6 +51,15 @@ class pressureGradient
 :
     public particleForce
 {
+    // Private Data
+
+        //- Relaxation factor of the force from one coupling to the next
+        const scalar relax_;
+
+        //- The force handed over at the last coupling, by tag
+        Map<vector> F0_;
+
+
 public:
 
     //- Runtime type information

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "kernel.H"
+#include "cellLocator.H"
 #include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -38,7 +39,7 @@ Foam::voidFractionModels::kernel::kernel(const dictionary& dict)
     ),
     cellRatio_
     (
-        demVof::readBounded(dict, "cellRatio", 1, 0, 100, true, true)
+        demVof::readBounded(dict, "cellRatio", 1, 1, 100, true, true)
     )
 {
     demVof::checkKeywords
@@ -46,21 +47,9 @@ Foam::voidFractionModels::kernel::kernel(const dictionary& dict)
         dict,
         wordList
         ({
-            "type", "minimum", "staticMinimum", "radiusRatio", "cellRatio",
-            "nShells", "nDirections"
+            "type", "minimum", "staticMinimum", "radiusRatio", "cellRatio"
         })
     );
-
-    const label nShells = dict.lookupOrDefault<label>("nShells", 4);
-    const label nDirections = dict.lookupOrDefault<label>("nDirections", 32);
-    if (nShells < 1 || nDirections < 6)
-    {
-        FatalIOErrorInFunction(dict)
-            << "nShells (" << nShells << ") must be at least 1 and"
-            << " nDirections (" << nDirections << ") at least 6 in "
-            << dict.name() << exit(FatalIOError);
-    }
-    setBallPoints(nShells, nDirections);
 }
 
 
@@ -79,6 +68,49 @@ Foam::scalar Foam::voidFractionModels::kernel::spreadRadius
 Foam::scalar Foam::voidFractionModels::kernel::maxDiameterRatio() const
 {
     return 4;
+}
+
+
+Foam::scalar Foam::voidFractionModels::kernel::reach
+(
+    const scalar r,
+    const scalar Delta
+) const
+{
+    return spreadRadius(r, Delta);
+}
+
+
+void Foam::voidFractionModels::kernel::cellWeights
+(
+    const cellLocator& locator,
+    const point& x,
+    const scalar R,
+    const label centreCell,
+    DynamicList<label>& cells,
+    DynamicList<scalar>& weights
+) const
+{
+    locator.cellsNear(x, R, cells);
+
+    const polyMesh& mesh = locator.mesh();
+    const pointField& cc = mesh.cellCentres();
+    const scalarField& V = mesh.cellVolumes();
+
+    weights.setSize(cells.size());
+    forAll(cells, i)
+    {
+        const scalar q2 = magSqr(cc[cells[i]] - x)/sqr(R);
+        weights[i] = V[cells[i]]*pow3(1 - q2);
+    }
+
+    // No cell centre within reach (a very skewed cell): the centre's cell,
+    // at the kernel's peak value
+    if (cells.empty() && centreCell >= 0)
+    {
+        cells.append(centreCell);
+        weights.append(V[centreCell]);
+    }
 }
 
 

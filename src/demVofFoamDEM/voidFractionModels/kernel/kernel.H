@@ -13,17 +13,27 @@ Class
     Foam::voidFractionModels::kernel
 
 Description
-    The particle's volume spread uniformly over a sphere larger than the
-    particle and than the cell,
+    The particle's volume spread smoothly over the cells whose centres lie
+    within a sphere larger than the particle and than the cells,
 
         R = max(radiusRatio r, cellRatio Delta),
 
-    cut into nShells shells of nDirections equal parts around a central
-    ball.  It stays bounded when particles are as large as the cells or up
-    to several times larger (a sphere of diameter 2 Delta alone would fill
-    the cells it covers; spread over radius 2 r it peaks at 1/8), and keeps
-    the mean solid fraction of a packed bed, smoothing it over R.  Exactly
-    volume-conserving like the other models.
+    with weights V_c K(|x_c - x_p|/R), K(q) = (1 - q^2)^3, normalised over
+    all ranks so that the whole volume is mapped.  The weights, and so the
+    void fraction, change continuously as a particle moves: no jump of
+    d(eps)/dt when it crosses a cell face (a sub-volume model moves volume
+    in lumps, and continuity turns the lumps into pressure spikes).  It
+    stays bounded when particles are as large as the cells or several
+    times larger (a sphere of diameter 2 Delta alone would fill the cells
+    it covers; spread over radius 2 r it peaks near 1/4 of that), and keeps
+    the mean solid fraction of a packed bed, smoothing it over R.
+
+    Reference (the kernel):
+    \verbatim
+        Wendland-type polynomial kernels as used in SPH; e.g.
+        Monaghan, J.J. (2005).  Smoothed particle hydrodynamics.
+        Rep. Prog. Phys. 68, 1703-1759.
+    \endverbatim
 
 Usage
     In constant/couplingProperties:
@@ -32,9 +42,7 @@ Usage
     {
         type        kernel;
         radiusRatio 2;      // R >= radiusRatio r, >= 1
-        cellRatio   1;      // R >= cellRatio Delta, >= 0
-        nShells     4;
-        nDirections 32;
+        cellRatio   1;      // R >= cellRatio Delta_max, >= 1
     }
     \endverbatim
 
@@ -95,6 +103,20 @@ public:
 
         //- Largest particle diameter in cell lengths
         virtual scalar maxDiameterRatio() const;
+
+        //- The spread radius itself
+        virtual scalar reach(const scalar r, const scalar Delta) const;
+
+        //- Smooth kernel weights of the cells within the spread radius
+        virtual void cellWeights
+        (
+            const cellLocator& locator,
+            const point& x,
+            const scalar R,
+            const label centreCell,
+            DynamicList<label>& cells,
+            DynamicList<scalar>& weights
+        ) const;
 };
 
 

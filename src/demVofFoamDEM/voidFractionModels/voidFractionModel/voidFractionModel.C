@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "voidFractionModel.H"
+#include "cellLocator.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -70,6 +71,72 @@ Foam::voidFractionModel::voidFractionModel(const dictionary&)
     unitPoints_(1, Zero),
     fractions_(1, 1.0)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::voidFractionModel::reach
+(
+    const scalar r,
+    const scalar Delta
+) const
+{
+    return spreadRadius(r, Delta)*max(mag(unitPoints_));
+}
+
+
+void Foam::voidFractionModel::cellWeights
+(
+    const cellLocator& locator,
+    const point& x,
+    const scalar R,
+    const label centreCell,
+    DynamicList<label>& cells,
+    DynamicList<scalar>& weights
+) const
+{
+    cells.clear();
+    weights.clear();
+
+    // Every sub-volume in the centre's cell: an axis-aligned cell that
+    // holds the whole spread sphere
+    const vector span(vector::one*R*max(mag(unitPoints_)));
+    if
+    (
+        centreCell >= 0
+     && locator.isBox(centreCell)
+     && locator.cellBox(centreCell).contains(x - span)
+     && locator.cellBox(centreCell).contains(x + span)
+    )
+    {
+        cells.append(centreCell);
+        weights.append(1);
+        return;
+    }
+
+    // Each sub-volume to the cell its point falls in
+    label seed = centreCell;
+    forAll(unitPoints_, k)
+    {
+        const label c = locator.findCell(x + R*unitPoints_[k], seed);
+        if (c < 0)
+        {
+            continue;
+        }
+        seed = c;
+
+        const label pos = cells.find(c);
+        if (pos < 0)
+        {
+            cells.append(c);
+            weights.append(fractions_[k]);
+        }
+        else
+        {
+            weights[pos] += fractions_[k];
+        }
+    }
+}
 
 
 // ************************************************************************* //

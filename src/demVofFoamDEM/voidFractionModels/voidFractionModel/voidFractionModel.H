@@ -47,6 +47,7 @@ SourceFiles
 #define voidFractionModel_H
 
 #include "dictionary.H"
+#include "DynamicList.H"
 #include "pointField.H"
 #include "scalarField.H"
 #include "runTimeSelectionTables.H"
@@ -56,6 +57,8 @@ SourceFiles
 
 namespace Foam
 {
+
+class cellLocator;
 
 /*---------------------------------------------------------------------------*\
                       Class voidFractionModel Declaration
@@ -146,6 +149,24 @@ public:
         //- Largest particle diameter, in cell lengths, the model is meant
         //  for
         virtual scalar maxDiameterRatio() const = 0;
+
+        //- Farthest distance from its centre at which a particle of
+        //  radius r gives volume to a cell
+        virtual scalar reach(const scalar r, const scalar Delta) const;
+
+        //- Unnormalised weights of the cells of this rank that receive the
+        //  volume of a particle at x with spread radius R (centreCell: the
+        //  cell of this rank holding x, or -1); the weights of all ranks
+        //  are normalised together afterwards
+        virtual void cellWeights
+        (
+            const cellLocator& locator,
+            const point& x,
+            const scalar R,
+            const label centreCell,
+            DynamicList<label>& cells,
+            DynamicList<scalar>& weights
+        ) const;
 };
 
 

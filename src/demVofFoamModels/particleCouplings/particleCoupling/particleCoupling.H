@@ -119,6 +119,12 @@ public:
         //- Does the particle solid fraction change in time?
         virtual bool moving() const = 0;
 
+        //- Does the coupling restrict the CFD time step?
+        virtual bool constrainsDeltaT() const
+        {
+            return false;
+        }
+
         //- The CFD time step the coupling allows (e.g. a multiple of the
         //  DEM time step), given the one the Courant numbers allow
         virtual scalar constrainDeltaT(const scalar deltaT) const

@@ -1,0 +1,109 @@
+"""Helpers for the coupled (LIGGGHTS) tests: cases from the demBox template,
+particle VTK output, drag correlations."""
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+import foam
+
+RHO = 1000.0        # water density of the templates [kg/m^3]
+MU = 1e-3           # water dynamic viscosity [Pa s]
+G = 9.81
+
+DEFAULTS = dict(
+    ENDTIME=0.1, DELTAT=1e-4, WRITEINTERVAL=0.05, MAXDELTAT=1e-3,
+    VOIDFRACTION="divided", DRAG="ErgunWenYu", YOUNG=1e7, DEMDT=1e-5,
+    INTEGRATOR="fix integr all nve/sphere", FRICTION=0.5,
+)
+
+
+def dem_box(workdir, name, L, N, particles, template="demBox", **params):
+    """A closed box of water L = (lx, ly, lz) with N = (nx, ny, nz) cells and
+    the LIGGGHTS commands `particles` that create the grains."""
+    values = dict(DEFAULTS)
+    values.update(LX=L[0], LY=L[1], LZ=L[2], NX=N[0], NY=N[1], NZ=N[2],
+                  PREFX=0.5 * L[0], PREFY=0.5 * L[1], PREFZ=0.99 * L[2],
+                  SKIN=params.pop("SKIN", 0.1 * min(L) / max(N)),
+                  PARTICLES=particles)
+    values.update(params)
+    case = foam.Case.copy(foam.CASES / template, Path(workdir) / name)
+    case.render(**values)
+    return case
+
+
+def read_particles(path):
+    """Legacy VTK written by demVofFoam: dict of arrays (points, id,
+    diameter, density, velocity, fluidForce)."""
+    lines = Path(path).read_text().splitlines()
+    out = {}
+    i = 0
+    n = 0
+    while i < len(lines):
+        words = lines[i].split()
+        if not words:
+            i += 1
+            continue
+        if words[0] == "POINTS":
+            n = int(words[1])
+            out["points"] = np.array([l.split() for l in lines[i+1:i+1+n]],
+                                     float).reshape(n, 3)
+            i += n + 1
+        elif words[0] == "SCALARS":
+            out[words[1]] = np.array(lines[i+2:i+2+n], float)
+            i += n + 2
+        elif words[0] == "VECTORS":
+            out[words[1]] = np.array([l.split() for l in lines[i+1:i+1+n]],
+                                     float).reshape(n, 3)
+            i += n + 1
+        else:
+            i += 1
+    order = np.argsort(out["id"]) if "id" in out else slice(None)
+    return {k: v[order] for k, v in out.items()}
+
+
+def particle_series(case):
+    """[(time, particles)] of the VTK files, in time order."""
+    d = Path(case.path) / "VTK" / "particles"
+    files = []
+    for f in d.glob("particles_*.vtk"):
+        files.append((float(f.name[len("particles_"):-4]), f))
+    return [(t, read_particles(f)) for t, f in sorted(files)]
+
+
+def coupling_balance(text):
+    """Relative drag balance |particles + fluid|/|drag| of every coupling."""
+    return foam.log_values(text, r"balance \|particles \+ fluid\|/\|drag\| "
+                                 r"= (\S+)")
+
+
+def cd_schiller_naumann(Re):
+    return 24.0 / Re * (1 + 0.15 * Re**0.687) if Re <= 1000 else 0.44
+
+
+def terminal_velocity(d, rho_p, rho=RHO, mu=MU, cd=cd_schiller_naumann):
+    """Terminal velocity of a lone sphere: buoyant weight = drag."""
+    u = (rho_p - rho) * G * d**2 / (18 * mu)
+    for _ in range(500):
+        Re = rho * u * d / mu
+        u_new = math.sqrt(4.0 / 3.0 * (rho_p - rho) * G * d
+                          / (cd(Re) * rho))
+        if abs(u_new - u) < 1e-14:
+            break
+        u = 0.5 * (u + u_new)
+    return u
+
+
+def ergun(eps, d, Us, rho=RHO, mu=MU):
+    """Ergun pressure gradient [Pa/m] at superficial velocity Us."""
+    return (150 * (1 - eps)**2 * mu * Us / (eps**3 * d**2)
+            + 1.75 * (1 - eps) * rho * Us**2 / (eps**3 * d))
+
+
+def wen_yu_umf(d, rho_p, rho=RHO, mu=MU):
+    """Minimum fluidisation velocity of Wen & Yu (1966)."""
+    Ar = rho * (rho_p - rho) * G * d**3 / mu**2
+    Re = math.sqrt(33.7**2 + 0.0408 * Ar) - 33.7
+    return Re * mu / (rho * d)
