@@ -94,12 +94,13 @@ def plot_liquid_volume(case, out, name="liquidVolume"):
 
 
 def snapshots(case, times, out, alpha="alpha.water", particles=None,
-              normal=(0, 1, 0), ncols=None, window=(1400, 500)):
+              normal=(0, 1, 0), ncols=None, window=(1400, 500), zoom=None):
     """Liquid fraction (blue, with the alpha = 0.5 surface), the outline of
     the solid (void fraction) and the grains at the given times, side by
     side, as one PNG.
 
     particles: function time -> path of a VTK file of the grains, or None.
+    zoom: (xmin, xmax) to show only part of the domain.
     """
     os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW",
                           "vtkOSOpenGLRenderWindow")
@@ -121,6 +122,12 @@ def snapshots(case, times, out, alpha="alpha.water", particles=None,
         plotter.subplot(k // ncols, k % ncols)
         centre = mesh.center
         section = mesh.slice(normal=normal, origin=centre)
+        bounds = list(mesh.bounds)
+        if zoom is not None:
+            section = section.clip_box(
+                [zoom[0], zoom[1], bounds[2], bounds[3], bounds[4],
+                 bounds[5]], invert=False)
+            bounds[0], bounds[1] = zoom
         plotter.add_mesh(section, scalars=alpha, cmap="Blues", clim=(0, 1.4),
                          show_scalar_bar=False)
         water = section.contour([0.5], scalars=alpha)
@@ -150,6 +157,6 @@ def snapshots(case, times, out, alpha="alpha.water", particles=None,
         plotter.view_vector(tuple(-np.asarray(normal, float)),
                             viewup=(0, 0, 1))
         plotter.camera.parallel_projection = True
-        plotter.reset_camera(bounds=mesh.bounds)
+        plotter.reset_camera(bounds=bounds)
     plotter.screenshot(str(out))
     plotter.close()

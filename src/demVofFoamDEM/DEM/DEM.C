@@ -499,6 +499,22 @@ void Foam::particleCouplings::DEM::locate()
 }
 
 
+void Foam::particleCouplings::DEM::writeRestart()
+{
+    // With the time directory (of the master in parallel), so that
+    // purgeWrite removes it with the fields
+    const Time& runTime = mesh_.time();
+    const fileName dir(runTime.path()/runTime.timeName()/"DEM");
+    if (Pstream::master())
+    {
+        mkDir(dir);
+    }
+    fileName file(dir/"liggghts.restart");
+    Pstream::scatter(file);
+    dem_->writeRestart(file);
+}
+
+
 void Foam::particleCouplings::DEM::writeParticles() const
 {
     const label nProcs = Pstream::nProcs();
@@ -673,6 +689,7 @@ Foam::particleCouplings::DEM::DEM
     timeSinceCoupling_(0),
     stepsSinceCoupling_(0),
     started_(false),
+    restarted_(false),
     impulseTime_(0),
     reactionApplied_(Zero),
     nRemote_(0),
@@ -769,8 +786,27 @@ Foam::particleCouplings::DEM::DEM
     Pstream::gatherList(procBb_);
     Pstream::scatterList(procBb_);
 
-    // LIGGGHTS, with the case's DEM input
-    dem_.reset(new liggghtsWrapper(mesh.time().globalPath()/logFile_));
+    // LIGGGHTS, with the case's DEM input; from a time that holds a
+    // LIGGGHTS restart, its path is the index variable "restart"
+    List<Pair<string>> variables;
+    {
+        const Time& runTime = mesh.time();
+        fileName restart
+        (
+            runTime.path()/runTime.timeName()/"DEM"/"liggghts.restart"
+        );
+        Pstream::scatter(restart);
+        if (returnReduce(isFile(restart), orOp<bool>()))
+        {
+            Info<< "DEM: restarting LIGGGHTS from " << restart << endl;
+            variables.append(Pair<string>("restart", restart));
+            restarted_ = true;
+        }
+    }
+    dem_.reset
+    (
+        new liggghtsWrapper(mesh.time().globalPath()/logFile_, variables)
+    );
     dem_->runFile(inputPath);
 
     checkSetup();
@@ -1011,17 +1047,31 @@ void Foam::particleCouplings::DEM::afterFluidSolve
     }
     reaction_ += reaction;
 
-    // Mean force over the steps since the last hand-over
-    const scalar dt = mesh_.time().deltaTValue();
-    impulse_ += dt*F;
-    impulseTime_ += dt;
-
-    if (stepsSinceCoupling_ + 1 >= couplingInterval_)
+    const Time& runTime = mesh_.time();
+    if (runTime.timeIndex() == runTime.startTimeIndex())
     {
-        F_ = impulse_/impulseTime_;
-        impulse_ = Zero;
-        impulseTime_ = 0;
-        dem_->setFluidForce(F_);
+        // Before the first step: the forces of the starting state, unless
+        // LIGGGHTS restarted with the forces it had then
+        F_ = F;
+        if (!restarted_)
+        {
+            dem_->setFluidForce(F_);
+        }
+    }
+    else
+    {
+        // Mean force over the steps since the last hand-over
+        const scalar dt = runTime.deltaTValue();
+        impulse_ += dt*F;
+        impulseTime_ += dt;
+
+        if (stepsSinceCoupling_ + 1 >= couplingInterval_)
+        {
+            F_ = impulse_/impulseTime_;
+            impulse_ = Zero;
+            impulseTime_ = 0;
+            dem_->setFluidForce(F_);
+        }
     }
 
     // Momentum balance of the exchange: the fluid received, through Ksl
@@ -1059,6 +1109,7 @@ void Foam::particleCouplings::DEM::afterFluidSolve
     if (mesh_.time().writeTime())
     {
         writeParticles();
+        writeRestart();
     }
 }
 

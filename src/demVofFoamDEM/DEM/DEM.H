@@ -147,6 +147,9 @@ class DEM
             //- Has the first mapping been done?
             bool started_;
 
+            //- Did LIGGGHTS start from a restart file of the start time?
+            bool restarted_;
+
 
         // Particles owned by this rank in LIGGGHTS
 
@@ -256,6 +259,9 @@ class DEM
 
         //- Write the particles as VTK
         void writeParticles() const;
+
+        //- Write LIGGGHTS' restart file into the time directory
+        void writeRestart();
 
 
 public:

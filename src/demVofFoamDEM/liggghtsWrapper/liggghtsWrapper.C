@@ -18,6 +18,7 @@ License
 #include <cstring>
 #include <string>
 #include <fstream>
+#include <vector>
 #include "lammps.h"
 #include "library.h"
 #include "atom.h"
@@ -145,7 +146,11 @@ void Foam::liggghtsWrapper::leave() const
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::liggghtsWrapper::liggghtsWrapper(const fileName& logFile)
+Foam::liggghtsWrapper::liggghtsWrapper
+(
+    const fileName& logFile,
+    const List<Pair<string>>& variables
+)
 :
     lmp_(nullptr),
     ownMPI_(false),
@@ -177,14 +182,25 @@ Foam::liggghtsWrapper::liggghtsWrapper(const fileName& logFile)
     currentScreen = screenFile_;
     std::atexit(atExitReport);
 
-    const std::string log(logFile_);
-    const char* args[] =
+    std::vector<std::string> argStrings
     {
-        "liggghts", "-log", log.c_str(), "-screen", "none", "-echo", "log"
+        "liggghts", "-log", std::string(logFile_), "-screen", "none",
+        "-echo", "log"
     };
+    for (const Pair<string>& v : variables)
+    {
+        argStrings.push_back("-var");
+        argStrings.push_back(v.first());
+        argStrings.push_back(v.second());
+    }
+    std::vector<char*> args;
+    for (std::string& a : argStrings)
+    {
+        args.push_back(&a[0]);
+    }
 
     enter("start-up");
-    lammps_open(7, const_cast<char**>(args), MPI_COMM_WORLD, &lmp_);
+    lammps_open(int(args.size()), args.data(), MPI_COMM_WORLD, &lmp_);
 
     // A screen on every rank, to a file: LIGGGHTS writes its error
     // messages there (Error::one only there)

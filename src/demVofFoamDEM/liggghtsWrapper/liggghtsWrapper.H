@@ -45,6 +45,8 @@ SourceFiles
 #include "labelList.H"
 #include "scalarField.H"
 #include "boundBox.H"
+#include "Pair.H"
+#include "string.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -92,8 +94,13 @@ public:
 
     // Constructors
 
-        //- Create LIGGGHTS; its log goes to logFile
-        explicit liggghtsWrapper(const fileName& logFile);
+        //- Create LIGGGHTS; its log goes to logFile; variables are set as
+        //  index variables (like "-var name value" on its command line)
+        liggghtsWrapper
+        (
+            const fileName& logFile,
+            const List<Pair<string>>& variables = List<Pair<string>>()
+        );
 
         //- No copy construct
         liggghtsWrapper(const liggghtsWrapper&) = delete;

@@ -35,7 +35,7 @@ Foam::particleForces::pressureGradient::pressureGradient
 )
 :
     particleForce(dict),
-    relax_(demVof::readBounded(dict, "relaxation", 0.5, 0, 1, false, true)),
+    relax_(demVof::readBounded(dict, "relaxation", 1, 0, 1, false, true)),
     F0_()
 {
     demVof::checkKeywords(dict, wordList({"relaxation"}));

@@ -19,10 +19,25 @@ Description
     on (it is what keeps a grain in water from falling as in air); listing
     it in forces is allowed.
 
+    Optionally relaxed from one coupling to the next,
+    F = F_old + relaxation (F_new - F_old), relaxation in (0, 1], default 1
+    (none).
+
     Reference:
     \verbatim
         Zhou, Z.Y., Kuang, S.B., Chu, K.W., Yu, A.B. (2010).
         J. Fluid Mech. 661, 482-510 (model A).
+    \endverbatim
+
+Usage
+    \verbatim
+    forces
+    {
+        pressureGradient
+        {
+            relaxation  1;      // default 1
+        }
+    }
     \endverbatim
 
 SourceFiles

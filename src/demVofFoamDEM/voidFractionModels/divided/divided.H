@@ -16,7 +16,9 @@ Description
     The sphere of the particle cut into 29 parts of equal volume (a central
     ball and two shells of 14), each going to the cell its point falls in:
     particles that straddle cell faces share their volume between the
-    cells.  For particles up to the size of the cells; the default.
+    cells.  For particles up to the size of the cells.  The volume moves
+    between cells in lumps of 1/29 as a particle crosses a face, which
+    shows as pressure noise through d(eps)/dt in dense, moving beds.
 
 Usage
     In constant/couplingProperties:

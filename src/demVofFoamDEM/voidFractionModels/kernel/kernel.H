@@ -26,7 +26,8 @@ Description
     stays bounded when particles are as large as the cells or several
     times larger (a sphere of diameter 2 Delta alone would fill the cells
     it covers; spread over radius 2 r it peaks near 1/4 of that), and keeps
-    the mean solid fraction of a packed bed, smoothing it over R.
+    the mean solid fraction of a packed bed, smoothing it over R.  The
+    default.
 
     Reference (the kernel):
     \verbatim

@@ -16,21 +16,24 @@ Description
     Run-time selectable mapping of particles to the particle solid fraction
     of the cells.
 
-    A model represents a particle of radius r at x by sub-volume points
-    x + R(r, Delta) p_k, each carrying the volume fraction f_k (sum 1), with
-    p_k a fixed set of points in the unit ball and Delta the length of the
-    cell that holds the centre.  A point goes to the cell it falls in; the
-    fractions of the points found anywhere in the mesh (all ranks) are
-    renormalised, so the volume of every particle whose centre is in the
-    mesh is mapped exactly, and points that fall outside (into a wall) give
-    their share to the rest.  The same weights average the fluid velocity,
+    A model gives each particle of radius r at x weights over the cells,
+    within a spread radius R(r, Delta) (Delta the largest cell length):
+    the sub-volume models put fractions f_k (sum 1) at points x + R p_k
+    (p_k fixed in the unit ball) and a point's fraction goes to the cell it
+    falls in; the kernel model weights the cells within R smoothly.  The
+    weights of all ranks are renormalised together, so the volume of every
+    particle whose centre is in the mesh is mapped exactly, and the share
+    that falls outside (into a wall) goes to the rest.  Translational
+    periodic patches are honoured: a particle near one maps into the cells
+    across it.  The same weights average the fluid velocity,
     void fraction, density, viscosity and pressure gradient seen by the
     particle, and spread its drag over the cells, so the fluid receives
     exactly the opposite of the drag on the particles.
 
     Models: centre (all at the centre), divided (the sphere itself cut
-    into 29 equal parts), kernel (the volume spread uniformly over a larger
-    sphere, for particles as large as cells or larger).
+    into 29 equal parts), kernel (the volume spread smoothly over the
+    cells within a larger sphere, for particles as large as cells or
+    larger, and wherever d(eps)/dt must stay smooth; the default).
 
     The sub-volume point set of nShells equal-volume shells around a
     central ball, nDirections points per shell on a spiral of the sphere
@@ -116,7 +119,7 @@ public:
 
     // Selectors
 
-        //- Select from the "type" entry (default divided)
+        //- Select from the "type" entry (default kernel)
         static autoPtr<voidFractionModel> New(const dictionary& dict);
 
 

@@ -20,7 +20,7 @@ Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
     const dictionary& dict
 )
 {
-    const word modelType(dict.lookupOrDefault<word>("type", "divided"));
+    const word modelType(dict.lookupOrDefault<word>("type", "kernel"));
 
     Info<< "Selecting void fraction model " << modelType << endl;
 
