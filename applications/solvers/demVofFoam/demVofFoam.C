@@ -51,6 +51,8 @@ Description
 #include "fixedValueFvPatchFields.H"
 #include "solidPhase.H"
 #include "voidFractionLevels.H"
+#include "IFstream.H"
+#include "stopSignals.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -78,8 +80,7 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
 
-    const scalar liquidVolume0 =
-        gSum(eps.primitiveField()*alpha1.primitiveField()*mesh.V().field());
+    #include "createRunControls.H"
 
     {
         #include "porousCourantNo.H"
@@ -103,10 +104,7 @@ int main(int argc, char *argv[])
     {
         #include "readTimeControls.H"
 
-        const scalar maxAlphaCo
-        (
-            runTime.controlDict().lookupOrDefault<scalar>("maxAlphaCo", 1)
-        );
+        #include "readRunControls.H"
 
         {
             #include "porousCourantNo.H"
@@ -116,6 +114,7 @@ int main(int argc, char *argv[])
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
+        demVofSetFpeMessage(runTime.timeName(), lastWrite);
 
         // --- Solids to the new time level: particles, void fraction
         solids.advance();
@@ -159,12 +158,14 @@ int main(int argc, char *argv[])
             solids.afterFluidSolve(fluid);
         }
 
+        #include "checkDivergence.H"
         #include "liquidReport.H"
-
-        runTime.write();
+        #include "writeOrStop.H"
 
         runTime.printExecutionTime(Info);
     }
+
+    #include "reportMemory.H"
 
     Info<< "End\n" << endl;
 

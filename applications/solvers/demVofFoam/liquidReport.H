@@ -16,4 +16,11 @@
         << gMax(alpha1.primitiveField())
         << "  Min(voidFraction) = " << gMin(eps.primitiveField())
         << endl;
+
+    if (solids.nFloored())
+    {
+        Info<< "Void fraction: " << solids.nFloored() << " cells cut off at"
+            << " the floor (particle volume that could not be spread)"
+            << endl;
+    }
 }

@@ -2,10 +2,13 @@
 //
 //     phi -= eps_f grad(Phi) . S_f,  laplacian(eps_f, Phi) = d(eps)/dt + div(phi)
 //
-// Phi (PhiEps, kept from step to step as the starting guess) is zero on the
-// patches where p_rgh is fixed (fluid leaves or enters there) and has zero
-// gradient elsewhere; p_rghFinal's solver settings.
+// Phi (PhiEps, solved from zero each time, so that a restarted run repeats
+// the continuous one) is zero on the patches where p_rgh is fixed (fluid
+// leaves or enters there) and has zero gradient elsewhere; p_rghFinal's
+// solver settings.
 {
+    PhiEps == dimensionedScalar(PhiEps.dimensions(), Zero);
+
     for (label nonOrth = 0; nonOrth <= pimple.nNonOrthCorr(); ++nonOrth)
     {
         fvScalarMatrix PhiEqn

@@ -36,11 +36,67 @@ namespace particleCouplings
 }
 
 
+// * * * * * * * * * * * * * * * Local Classes * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace particleCouplings
+{
+
+// Writes the particles and LIGGGHTS' restart whenever the fields are
+// written (write times, writeNow, a stop signal): registered with the mesh
+class DEMstateWriter
+:
+    public regIOobject
+{
+    DEM& dem_;
+
+public:
+
+    DEMstateWriter(const fvMesh& mesh, DEM& dem)
+    :
+        regIOobject
+        (
+            IOobject
+            (
+                "DEMstate",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            )
+        ),
+        dem_(dem)
+    {}
+
+    virtual bool writeData(Ostream&) const
+    {
+        return true;
+    }
+
+    virtual bool writeObject
+    (
+        IOstream::streamFormat,
+        IOstream::versionNumber,
+        IOstream::compressionType,
+        const bool
+    ) const
+    {
+        dem_.writeState();
+        return true;
+    }
+};
+
+} // End namespace particleCouplings
+} // End namespace Foam
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class Type>
 void Foam::particleCouplings::DEM::reverseSum(List<Type>& remote) const
 {
+    clockTime timer;
     mapDistributeBase::distribute
     (
         Pstream::commsTypes::nonBlocking,
@@ -55,13 +111,16 @@ void Foam::particleCouplings::DEM::reverseSum(List<Type>& remote) const
         flipOp(),
         Type(Zero)
     );
+    exchangeTime_ += timer.elapsedTime();
 }
 
 
 template<class Type>
 void Foam::particleCouplings::DEM::distribute(List<Type>& local) const
 {
+    clockTime timer;
     map_().distribute(local);
+    exchangeTime_ += timer.elapsedTime();
 }
 
 
@@ -242,6 +301,28 @@ void Foam::particleCouplings::DEM::readParticles()
 {
     dem_->localParticles(tag_, x_, Up_, d_, rhoP_);
 
+    // LIGGGHTS keeps its atoms in an order of its own, which it changes
+    // (sorting them in space now and then, and afresh after a restart).
+    // Everything here goes in the order of the tags, so that no sum over
+    // particles depends on LIGGGHTS' order and a restarted run repeats the
+    // uninterrupted one bit for bit.
+    sortedOrder(tag_, lmpIndex_);
+    {
+        bool identity = true;
+        forAll(lmpIndex_, i)
+        {
+            identity = identity && (lmpIndex_[i] == i);
+        }
+        if (!identity)
+        {
+            tag_ = labelList(UIndirectList<label>(tag_, lmpIndex_));
+            x_ = pointField(UIndirectList<point>(x_, lmpIndex_));
+            Up_ = vectorField(UIndirectList<vector>(Up_, lmpIndex_));
+            d_ = scalarField(UIndirectList<scalar>(d_, lmpIndex_));
+            rhoP_ = scalarField(UIndirectList<scalar>(rhoP_, lmpIndex_));
+        }
+    }
+
     // Non-physical particles are an input error (all ranks agree)
     label nBad = 0;
     forAll(d_, i)
@@ -264,6 +345,35 @@ void Foam::particleCouplings::DEM::readParticles()
             << nBad << " particles of the DEM input " << input_
             << " have a diameter or density that is not positive"
             << " (the first are listed above)" << exit(FatalError);
+    }
+
+    // A DEM state that is no longer finite: stop, keep what was written
+    label nInf = 0;
+    forAll(x_, i)
+    {
+        if
+        (
+            !std::isfinite(x_[i].x()) || !std::isfinite(x_[i].y())
+         || !std::isfinite(x_[i].z()) || !std::isfinite(mag(Up_[i]))
+        )
+        {
+            if (nInf < 5)
+            {
+                Pout<< "    particle " << tag_[i] << ": position " << x_[i]
+                    << ", velocity " << Up_[i] << endl;
+            }
+            ++nInf;
+        }
+    }
+    reduce(nInf, sumOp<label>());
+    if (nInf)
+    {
+        FatalErrorInFunction
+            << nInf << " particles have a position or velocity that is not"
+            << " finite at t = " << mesh_.time().timeName()
+            << " (the first are listed above): the DEM diverged (time steps,"
+            << " stiffness?); the last written time is kept as it was"
+            << exit(FatalError);
     }
 
     V_ = (constant::mathematical::pi/6.0)*pow3(d_);
@@ -314,7 +424,9 @@ void Foam::particleCouplings::DEM::route()
     }
 
     labelList recvSizes;
+    clockTime exchangeTimer;
     Pstream::exchangeSizes(subMap, recvSizes);
+    exchangeTime_ += exchangeTimer.elapsedTime();
 
     labelListList constructMap(nProcs);
     label n = 0;
@@ -419,9 +531,17 @@ void Foam::particleCouplings::DEM::locate()
             }
         }
 
+        // Its centre is in the mesh, or (across a periodic boundary that
+        // LIGGGHTS has not yet wrapped it over) one of its images' is
+        bool centreIn = (c0 >= 0);
+        for (label imagei = 1; !centreIn && imagei < images_.size(); ++imagei)
+        {
+            centreIn = (locator_.findCell(rx[j] + images_[imagei], -1) >= 0);
+        }
+
         rCells_[j] = allCells;
         rWeights_[j] = allWeights;
-        rFound[j] = vector(sum(allWeights), (c0 >= 0 ? 1 : 0), 0);
+        rFound[j] = vector(sum(allWeights), (centreIn ? 1 : 0), 0);
     }
 
     lastCell_.transfer(newLastCell);
@@ -496,6 +616,66 @@ void Foam::particleCouplings::DEM::locate()
             << " start (the first are listed above; mesh bounds "
             << boundBox(mesh_.points(), true) << ")" << exit(FatalError);
     }
+}
+
+
+void Foam::particleCouplings::DEM::removeLost()
+{
+    DynamicList<label> lost;
+    forAll(found_, i)
+    {
+        if (!(found_[i] > 0))
+        {
+            lost.append(tag_[i]);
+        }
+    }
+
+    // The same command on every rank
+    List<labelList> allLost(Pstream::nProcs());
+    allLost[Pstream::myProcNo()] = lost;
+    Pstream::gatherList(allLost);
+    Pstream::scatterList(allLost);
+
+    string ids;
+    label n = 0;
+    for (const labelList& l : allLost)
+    {
+        for (const label t : l)
+        {
+            ids += " " + Foam::name(t);
+            ++n;
+        }
+    }
+    if (!n)
+    {
+        return;
+    }
+
+    dem_->command("group demVofLost id" + ids);
+    dem_->command("delete_atoms group demVofLost compress no");
+    dem_->command("group demVofLost delete");
+
+    nRemoved_ += n;
+    Info<< "DEM: removed " << n << " particles that left the fluid mesh ("
+        << nRemoved_ << " so far)" << endl;
+}
+
+
+void Foam::particleCouplings::DEM::pushFluidForce(const vectorField& F)
+{
+    vectorField Flmp(F.size());
+    forAll(lmpIndex_, i)
+    {
+        Flmp[lmpIndex_[i]] = F[i];
+    }
+    dem_->setFluidForce(Flmp);
+}
+
+
+void Foam::particleCouplings::DEM::writeState()
+{
+    writeParticles();
+    writeRestart();
 }
 
 
@@ -695,11 +875,14 @@ Foam::particleCouplings::DEM::DEM
     nRemote_(0),
     nGlobal_(0),
     nLost_(0),
+    nRemoved_(0),
     timeDEM_(0),
     timeMap_(0),
     timeForces_(0),
     timeFluid_(0),
-    fluidTimer_()
+    exchangeTime_(0),
+    fluidTimer_(),
+    writer_()
 {
     if (!couplingDict.isDict("DEM"))
     {
@@ -744,7 +927,7 @@ Foam::particleCouplings::DEM::DEM
     if (!isFile(inputPath))
     {
         FatalIOErrorInFunction(dict)
-            << "DEM input '" << input_ << "' (keyword 'input' in "
+            << "DEM input '" << input_.c_str() << "' (keyword 'input' in "
             << dict.name() << ") not found: " << inputPath
             << exit(FatalIOError);
     }
@@ -788,15 +971,34 @@ Foam::particleCouplings::DEM::DEM
 
     // LIGGGHTS, with the case's DEM input; from a time that holds a
     // LIGGGHTS restart, its path is the index variable "restart"
+    // (written by the master: processor0/<time>/DEM in a parallel run,
+    // <time>/DEM in a serial one; either is found by either)
     List<Pair<string>> variables;
     {
         const Time& runTime = mesh.time();
-        fileName restart
-        (
-            runTime.path()/runTime.timeName()/"DEM"/"liggghts.restart"
-        );
+        const fileName rel(runTime.timeName()/"DEM"/"liggghts.restart");
+        fileName restart;
+        if (Pstream::master())
+        {
+            for
+            (
+                const fileName& f
+              : {
+                    runTime.path()/rel,
+                    runTime.globalPath()/rel,
+                    runTime.globalPath()/"processor0"/rel
+                }
+            )
+            {
+                if (isFile(f))
+                {
+                    restart = f;
+                    break;
+                }
+            }
+        }
         Pstream::scatter(restart);
-        if (returnReduce(isFile(restart), orOp<bool>()))
+        if (!restart.empty())
         {
             Info<< "DEM: restarting LIGGGHTS from " << restart << endl;
             variables.append(Pair<string>("restart", restart));
@@ -812,6 +1014,8 @@ Foam::particleCouplings::DEM::DEM
     checkSetup();
 
     timeOffset_ = dem_->time() - mesh.time().value();
+
+    writer_.reset(new DEMstateWriter(mesh, *this));
 
     Info<< "DEM: LIGGGHTS " << input_ << ", " << dem_->nGlobal()
         << " particles, DEM time step " << dem_->timeStep()
@@ -884,11 +1088,22 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     }
 
     timeDEM_ = timer.timeIncrement();
+    exchangeTime_ = 0;
 
     // The new particles, routed and mapped
     readParticles();
     route();
     locate();
+
+    // Particles that have left the fluid mesh (through an open boundary)
+    // are removed from LIGGGHTS and counted
+    if (started_ && nLost_)
+    {
+        removeLost();
+        readParticles();
+        route();
+        locate();
+    }
     started_ = true;
 
     scalarField& sp = particleFraction.primitiveFieldRef();
@@ -911,7 +1126,7 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     impulse_.setSize(tag_.size(), Zero);
     reaction_.setSize(tag_.size(), Zero);
 
-    timeMap_ = timer.timeIncrement();
+    timeMap_ = timer.timeIncrement() - exchangeTime_;
 }
 
 
@@ -924,6 +1139,7 @@ void Foam::particleCouplings::DEM::setExchange
 )
 {
     clockTime timer;
+    const scalar exchange0 = exchangeTime_;
 
     if (stepsSinceCoupling_ == 0)
     {
@@ -995,7 +1211,7 @@ void Foam::particleCouplings::DEM::setExchange
     Ksl.correctBoundaryConditions();
     KslUp.correctBoundaryConditions();
 
-    timeForces_ = timer.timeIncrement();
+    timeForces_ = timer.timeIncrement() - (exchangeTime_ - exchange0);
 
     // The fluid solve starts now
     fluidTimer_.timeIncrement();
@@ -1012,6 +1228,7 @@ void Foam::particleCouplings::DEM::afterFluidSolve
 {
     timeFluid_ = fluidTimer_.timeIncrement();
     clockTime timer;
+    const scalar exchange0 = exchangeTime_;
 
     // The solved fluid at the particles
     List<vector> U(cellAverage(fluid.U));
@@ -1055,7 +1272,7 @@ void Foam::particleCouplings::DEM::afterFluidSolve
         F_ = F;
         if (!restarted_)
         {
-            dem_->setFluidForce(F_);
+            pushFluidForce(F_);
         }
     }
     else
@@ -1070,7 +1287,7 @@ void Foam::particleCouplings::DEM::afterFluidSolve
             F_ = impulse_/impulseTime_;
             impulse_ = Zero;
             impulseTime_ = 0;
-            dem_->setFluidForce(F_);
+            pushFluidForce(F_);
         }
     }
 
@@ -1089,12 +1306,16 @@ void Foam::particleCouplings::DEM::afterFluidSolve
       + reactionApplied_;
     const scalar scale = max(mag(dragParticles), VSMALL);
 
-    timeForces_ += timer.timeIncrement();
+    timeForces_ += timer.timeIncrement() - (exchangeTime_ - exchange0);
 
     Info<< "DEM coupling: " << nGlobal_ << " particles";
     if (nLost_)
     {
         Info<< " (" << nLost_ << " outside the mesh)";
+    }
+    if (nRemoved_)
+    {
+        Info<< ", " << nRemoved_ << " removed after leaving the mesh";
     }
     Info<< ", min(eps_p) " << gMin(epsP.primitiveField()) << nl
         << "    fluid force on particles " << totalParticles
@@ -1103,14 +1324,10 @@ void Foam::particleCouplings::DEM::afterFluidSolve
         << " N, balance |particles + fluid|/|drag| = "
         << mag(dragParticles + dragFluid)/scale << nl
         << "    time: DEM " << timeDEM_ << " s, mapping " << timeMap_
-        << " s, forces " << timeForces_ << " s, fluid " << timeFluid_
-        << " s" << endl;
+        << " s, forces " << timeForces_ << " s, exchange " << exchangeTime_
+        << " s, fluid " << timeFluid_ << " s" << endl;
 
-    if (mesh_.time().writeTime())
-    {
-        writeParticles();
-        writeRestart();
-    }
+
 }
 
 

@@ -151,7 +151,11 @@ class DEM
             bool restarted_;
 
 
-        // Particles owned by this rank in LIGGGHTS
+        // Particles owned by this rank in LIGGGHTS, in the order of their
+        // tags
+
+            //- LIGGGHTS' local index of each (its own order changes)
+            labelList lmpIndex_;
 
             labelList tag_;
             pointField x_;
@@ -213,13 +217,24 @@ class DEM
 
             label nGlobal_;
             label nLost_;
+
+            //- Particles removed since the start (they left the mesh)
+            label nRemoved_;
             scalar timeDEM_;
             scalar timeMap_;
             scalar timeForces_;
             scalar timeFluid_;
 
+            //- Time in communication between the ranks (routing the
+            //  particles, their fluid data and forces) this coupling
+            mutable scalar exchangeTime_;
+
             //- Wall clock of the fluid solve
             clockTime fluidTimer_;
+
+
+        //- Writes the particle state with the fields
+        autoPtr<regIOobject> writer_;
 
 
     // Private Member Functions
@@ -235,6 +250,9 @@ class DEM
 
         //- Read this rank's particles from LIGGGHTS
         void readParticles();
+
+        //- Hand the fluid force (in tag order) to LIGGGHTS
+        void pushFluidForce(const vectorField& F);
 
         //- Route particles to the ranks that map them
         void route();
@@ -256,6 +274,9 @@ class DEM
         (
             const GeometricField<Type, fvPatchField, volMesh>& fld
         ) const;
+
+        //- Remove from LIGGGHTS the particles outside the fluid mesh
+        void removeLost();
 
         //- Write the particles as VTK
         void writeParticles() const;
@@ -317,6 +338,10 @@ public:
             const volScalarField& Ksl,
             const volVectorField& KslUp
         );
+
+        //- Write the particles (VTK) and LIGGGHTS' restart: called when
+        //  the fields are written
+        void writeState();
 };
 
 

@@ -156,7 +156,8 @@ Foam::liggghtsWrapper::liggghtsWrapper
     ownMPI_(false),
     logFile_(logFile),
     screenFile_(),
-    input_()
+    input_(),
+    setUpNext_(false)
 {
     int initialised = 0;
     MPI_Initialized(&initialised);
@@ -264,8 +265,10 @@ void Foam::liggghtsWrapper::advance(const label nSteps)
     {
         const std::string cmd
         (
-            "run " + std::to_string(nSteps) + " pre no post no"
+            "run " + std::to_string(nSteps)
+          + (setUpNext_ && nGlobal() ? " pre yes post no" : " pre no post no")
         );
+        setUpNext_ = false;
         enter("a DEM run of " + Foam::name(nSteps) + " steps");
         lammps_command(lmp_, const_cast<char*>(cmd.c_str()));
         leave();
@@ -276,6 +279,7 @@ void Foam::liggghtsWrapper::advance(const label nSteps)
 void Foam::liggghtsWrapper::writeRestart(const fileName& file)
 {
     command("write_restart " + file);
+    setUpNext_ = true;
 }
 
 

@@ -76,6 +76,10 @@ class liggghtsWrapper
         //- The DEM input being run, for messages
         fileName input_;
 
+        //- The next run sets LIGGGHTS up afresh (after a restart was
+        //  written: the state a run restarted from it starts with)
+        bool setUpNext_;
+
 
     // Private Member Functions
 
@@ -123,10 +127,14 @@ public:
             //- Run one command
             void command(const string& cmd);
 
-            //- Advance n DEM steps (no set-up or summary between couplings)
+            //- Advance n DEM steps (no set-up or summary between couplings,
+            //  except after a restart was written)
             void advance(const label nSteps);
 
-            //- Write a LIGGGHTS restart file (all ranks call)
+            //- Write a LIGGGHTS restart file (all ranks call).  The next
+            //  run starts with LIGGGHTS' set-up (neighbour lists built,
+            //  atoms sorted, forces evaluated), as a run restarted from the
+            //  file does, so that both continue identically
             void writeRestart(const fileName& file);
 
 

@@ -15,6 +15,7 @@ License
 #include "checkKeywords.H"
 #include "zeroGradientFvPatchFields.H"
 #include "linear.H"
+#include "calculatedFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -86,10 +87,141 @@ Foam::IOobject Foam::solidPhase::dictIO(const fvMesh& mesh)
 }
 
 
+Foam::scalar Foam::solidPhase::spreadExcess(scalarField& sp) const
+{
+    const scalarField& so = solidFraction_.primitiveField();
+    const scalarField& V = mesh_.V();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+
+    // The most particle fraction a cell holds with eps_p at the floor
+    const scalarField cap((1 - epsMin_)*(1 - so));
+
+    const auto work = [this](const word& name)
+    {
+        return volScalarField
+        (
+            IOobject
+            (
+                "solidPhase:" + name,
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(dimVolume, Zero),
+            calculatedFvPatchScalarField::typeName
+        );
+    };
+    volScalarField excess(work("excess"));
+    volScalarField room(work("room"));
+    volScalarField roomAround(work("roomAround"));
+
+    scalar moved = 0;
+    for (label sweep = 0; sweep < maxSpreadSweeps_; ++sweep)
+    {
+        excess.primitiveFieldRef() = max(sp - cap, scalar(0))*V;
+
+        // The weight of a neighbour: its room, and a little more, so that
+        // excess also passes on through full cells (a packed bed) towards
+        // cells with room
+        room.primitiveFieldRef() = (max(cap - sp, scalar(0)) + 1e-3)*V;
+
+        const scalar total = gSum(excess.primitiveField());
+        if (total <= SMALL*gSum(V))
+        {
+            break;
+        }
+        moved += total;
+
+        excess.correctBoundaryConditions();
+        room.correctBoundaryConditions();
+
+        // The room of each cell's face neighbours, across coupled patches
+        // too
+        scalarField& around = roomAround.primitiveFieldRef();
+        around = 0;
+        forAll(own, facei)
+        {
+            around[own[facei]] += room[nei[facei]];
+            around[nei[facei]] += room[own[facei]];
+        }
+        forAll(mesh_.boundary(), patchi)
+        {
+            const fvPatchScalarField& rp = room.boundaryField()[patchi];
+            if (rp.coupled())
+            {
+                const scalarField rn(rp.patchNeighbourField());
+                const labelUList& fc = rp.patch().faceCells();
+                forAll(fc, i)
+                {
+                    around[fc[i]] += rn[i];
+                }
+            }
+        }
+        roomAround.correctBoundaryConditions();
+
+        // Each cell's excess goes to its neighbours in proportion to their
+        // room; both sides of a face compute the same transfer, so the
+        // particle volume is conserved exactly
+        const auto share = [](scalar ex, scalar r, scalar rAround)
+        {
+            return rAround > VSMALL ? ex*r/rAround : scalar(0);
+        };
+
+        scalarField dV(sp.size(), Zero);
+        forAll(own, facei)
+        {
+            const label o = own[facei];
+            const label n = nei[facei];
+            const scalar t =
+                share(excess[o], room[n], around[o])
+              - share(excess[n], room[o], around[n]);
+            dV[o] -= t;
+            dV[n] += t;
+        }
+        forAll(mesh_.boundary(), patchi)
+        {
+            const fvPatchScalarField& ep = excess.boundaryField()[patchi];
+            if (ep.coupled())
+            {
+                const scalarField exN(ep.patchNeighbourField());
+                const scalarField roomN
+                (
+                    room.boundaryField()[patchi].patchNeighbourField()
+                );
+                const scalarField aroundN
+                (
+                    roomAround.boundaryField()[patchi].patchNeighbourField()
+                );
+                const labelUList& fc = ep.patch().faceCells();
+                forAll(fc, i)
+                {
+                    const label c = fc[i];
+                    dV[c] +=
+                        share(exN[i], room[c], aroundN[i])
+                      - share(excess[c], roomN[i], around[c]);
+                }
+            }
+        }
+
+        sp += dV/V;
+    }
+
+    return moved;
+}
+
+
 void Foam::solidPhase::updateVoidFraction()
 {
     const scalarField& so = solidFraction_.primitiveField();
-    const scalarField& sp = particleFraction_.primitiveField();
+
+    // The particles' solid as the fluid sees it: what a cell cannot hold
+    // at the floor of eps_p spread to its neighbours
+    scalarField sp(particleFraction_.primitiveField());
+    spreadExcess(sp);
 
     scalarField& epsPi = epsP_.primitiveFieldRef();
     scalarField eps(mesh_.nCells());
@@ -101,11 +233,12 @@ void Foam::solidPhase::updateVoidFraction()
         const scalar open = 1 - so[celli];
         scalar epsp = 1 - sp[celli]/open;
 
-        if (epsp < epsMin_)
+        // What could not be spread (after maxSpreadSweeps_) is cut off
+        if (epsp < epsMin_*(1 - 1e-9))
         {
-            epsp = epsMin_;
             ++nFloored;
         }
+        epsp = max(epsp, epsMin_);
 
         epsPi[celli] = epsp;
         eps[celli] = open*epsp;
@@ -199,7 +332,9 @@ Foam::solidPhase::solidPhase(const fvMesh& mesh)
     );
 
     const dictionary& voidDict = dict_.subOrEmptyDict("voidFraction");
-    if (particlesType != "DEM")
+    // The models of particles from the DEM have more keywords (they
+    // check them); an unknown particles type is reported by its selection
+    if (particlesType == "none" || particlesType == "frozenBed")
     {
         demVof::checkKeywords(voidDict, wordList({"minimum", "staticMinimum"}));
     }

@@ -21,8 +21,14 @@ Description
         eps   = 1 - s_o - s_p                  (field voidFraction)
         eps_p = 1 - s_p/(1 - s_o)              (the drag's void fraction)
 
-    with eps_p floored at voidFraction.minimum, so that eps never falls
-    below (1 - s_o)*minimum.  Static cells must keep an open fraction of at
+    with eps_p kept at or above voidFraction.minimum, so that eps never falls
+    below (1 - s_o)*minimum.  The floor conserves the particles' volume: a
+    cell's particle volume above what it holds at the floor is moved to its
+    face neighbours in proportion to the room they have (plus 0.1 % of
+    their volume, so that it also passes through full cells), sweep after
+    sweep (at most 100); only what is left after that is cut off (counted and
+    reported as floored cells).  Without it a closed domain would gain
+    void volume that no flux can fill.  Static cells must keep an open fraction of at
     least voidFraction.staticMinimum: fully solid cells are removed from
     the mesh (setSolidFraction writes the cellSet for subsetMesh).
 
@@ -126,13 +132,21 @@ class solidPhase
         volVectorField Fp_;
 
         //- Number of cells where eps_p met its floor at the last update
+        //  with particle volume that could not be spread
         label nFloored_;
+
+        //- Sweeps of the spreading of excess particle volume
+        static const label maxSpreadSweeps_ = 100;
 
 
     // Private Member Functions
 
         //- Read couplingProperties if present
         static IOobject dictIO(const fvMesh& mesh);
+
+        //- Move the particle fraction above the floor's capacity to face
+        //  neighbours with room (conservative); returns the volume moved
+        scalar spreadExcess(scalarField& sp) const;
 
         //- Combine s_o and s_p into eps_p and eps
         void updateVoidFraction();

@@ -58,7 +58,7 @@ void Foam::particleForces::pressureGradient::add
         vector f = -s.volume[i]*s.gradp[i];
 
         const auto old = F0_.cfind(s.tag[i]);
-        if (old.found())
+        if (old.found() && relax_ < 1)
         {
             f = *old + relax_*(f - *old);
         }

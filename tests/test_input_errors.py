@@ -1,0 +1,185 @@
+"""Bad input: a clear message that names the file, the keyword and what is
+allowed, a non-zero exit status, and no earlier time directory touched.
+
+A small coupled case (one grain in a box of water) runs once to t = 2e-4 s;
+each test copies it with its results, breaks one input, restarts it from
+the latest time and checks the status, the message, and that every file of
+the existing time directories is unchanged.
+"""
+
+import hashlib
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+
+import dem
+import foam
+
+
+@pytest.fixture(scope="module")
+def goodCase(workdir):
+    case = dem.dem_box(
+        workdir, "inputErrors_base", (0.02, 0.02, 0.04), (5, 5, 10),
+        "create_atoms 1 single 0.0101 0.0102 0.02 units box\n"
+        "set atom * diameter 0.001 density 2500",
+        ENDTIME=2e-4, DELTAT=1e-4, MAXDELTAT=1e-4, WRITEINTERVAL=1e-4,
+        VOIDFRACTION="divided")
+    case.run("blockMesh")
+    case.run("demVofFoam")
+    # the next run would continue from here
+    case.foam_dict("system/controlDict", "endTime", 4e-4)
+    case.foam_dict("system/controlDict", "startFrom", "latestTime")
+    return case
+
+
+def snapshot(case):
+    """Hash of every file in the time directories (0 excluded)."""
+    out = {}
+    for t in case.times():
+        if t == "0":
+            continue
+        for f in sorted((case.path / t).rglob("*")):
+            if f.is_file():
+                out[str(f.relative_to(case.path))] = hashlib.sha1(
+                    f.read_bytes()).hexdigest()
+    return out
+
+
+def broken(goodCase, workdir, name, edit):
+    """Copy the good case with its results, apply edit(case) (the user's
+    change, which may remove a file), run; compare the time directories
+    before and after the run."""
+    dst = Path(workdir) / ("inputError_" + name)
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(goodCase.path, dst, symlinks=True)
+    case = foam.Case(dst)
+    for log in dst.glob("log.*"):
+        log.unlink()
+    edit(case)
+    before = snapshot(case)
+    proc = case.run("demVofFoam", check=False)
+    text = case.log("demVofFoam")
+    return proc.returncode, text, before == snapshot(case), case
+
+
+def replace(path, old, new):
+    text = Path(path).read_text()
+    assert old in text, "%s has no %r" % (path, old)
+    Path(path).write_text(text.replace(old, new))
+
+
+def cp(case):
+    return case.path / "constant" / "couplingProperties"
+
+
+ERRORS = {
+    # name: (edit, [regular expressions the message must match])
+    "malformed couplingProperties": (
+        lambda c: replace(cp(c), "particles   DEM;", "particles   DEM"),
+        [r"couplingProperties"]),
+    "unknown keyword": (
+        lambda c: replace(cp(c), "particles   DEM;",
+                          "particles   DEM;\nparticle    DEM;"),
+        [r"Unknown keyword 'particle'", r"couplingProperties",
+         r"Valid keywords are"]),
+    "unknown particle coupling": (
+        lambda c: replace(cp(c), "particles   DEM;", "particles   LIGGGHTS;"),
+        [r"Unknown particle coupling 'LIGGGHTS'", r"particles",
+         r"DEM", r"frozenBed", r"none"]),
+    "unknown drag model": (
+        lambda c: replace(cp(c), "type        ErgunWenYu;",
+                          "type        Ergun;"),
+        [r"Unknown drag model type 'Ergun'", r"couplingProperties\.drag",
+         r"ErgunWenYu", r"DiFelice", r"SchillerNaumann"]),
+    "unknown void fraction model": (
+        lambda c: replace(cp(c), "type        divided;",
+                          "type        smooth;"),
+        [r"Unknown void fraction model 'smooth'",
+         r"couplingProperties\.voidFraction", r"centre", r"divided",
+         r"kernel"]),
+    "unknown face void fraction": (
+        lambda c: replace(cp(c), "particles   DEM;",
+                          "particles   DEM;\nfaceVoidFraction { type upwind; }"),
+        [r"Unknown face void fraction type 'upwind'", r"average", r"donor",
+         r"min"]),
+    "void fraction minimum outside (0, 1)": (
+        lambda c: replace(cp(c), "type        divided;",
+                          "type        divided;\n    minimum     1.2;"),
+        [r"'minimum'", r"couplingProperties\.voidFraction", r"1\.2",
+         r"\(0, 1\)"]),
+    "missing DEM input keyword": (
+        lambda c: replace(cp(c), 'input       "DEM/in.liggghts";', ""),
+        [r"Keyword 'input'", r"couplingProperties\.DEM"]),
+    "missing DEM input file": (
+        lambda c: replace(cp(c), '"DEM/in.liggghts"', '"DEM/in.missing"'),
+        [r"DEM input 'DEM/in.missing'", r"not found"]),
+    "error inside the LIGGGHTS script": (
+        lambda c: replace(c.path / "DEM" / "in.liggghts",
+                          "fix integr all nve/sphere",
+                          "fix integr all nve/spheres"),
+        [r"LIGGGHTS stopped the run", r"in\.liggghts",
+         r"ERROR.*(nve/spheres|fix style)"]),
+    "DEM and CFD time steps": (
+        lambda c: (c.foam_dict("system/controlDict", "adjustTimeStep", "no"),
+                   c.foam_dict("system/controlDict", "deltaT", 1.5e-5)),
+        [r"deltaT = 1\.5e-05", r"controlDict",
+         r"not a whole multiple of the DEM time step 1e-05"]),
+    "particle outside the fluid mesh": (
+        lambda c: (replace(c.path / "DEM" / "in.liggghts",
+                           "region          domain block 0 0.02",
+                           "region          domain block 0 0.04"),
+                   replace(c.path / "DEM" / "in.liggghts",
+                           "create_atoms 1 single 0.0101 0.0102 0.02",
+                           "create_atoms 1 single 0.0101 0.0102 0.02\n"
+                           "create_atoms 1 single 0.03 0.0102 0.02"),
+                   shutil.rmtree(c.path / c.latest_time() / "DEM")),
+        [r"1 of the 2 particles", r"outside the fluid mesh",
+         r"\(0\.03 0\.0102 0\.02\)"]),
+    "particle too large for the model": (
+        lambda c: (replace(cp(c), "type        divided;",
+                           "type        centre;"),
+                   replace(c.path / "DEM" / "in.liggghts",
+                           "diameter 0.001", "diameter 0.006"),
+                   shutil.rmtree(c.path / c.latest_time() / "DEM")),
+        [r"too large for the void fraction model 'centre'",
+         r"kernel"]),
+    "non-positive density": (
+        lambda c: (replace(c.path / "DEM" / "in.liggghts",
+                           "density 2500", "density 0"),
+                   shutil.rmtree(c.path / c.latest_time() / "DEM")),
+        [r"(diameter or density that is not positive|ERROR)"]),
+    "coupling interval": (
+        lambda c: replace(cp(c), 'input       "DEM/in.liggghts";',
+                          'input       "DEM/in.liggghts";\n'
+                          '    couplingInterval 0;'),
+        [r"couplingInterval", r"couplingProperties\.DEM", r">= 1"]),
+    "unknown particle force": (
+        lambda c: replace(cp(c), "particles   DEM;",
+                          "particles   DEM;\nforces { lift {} }"),
+        [r"Unknown particle force 'lift'", r"addedMass",
+         r"pressureGradient"]),
+}
+
+
+@pytest.mark.parametrize("error", sorted(ERRORS))
+def test_bad_input(goodCase, workdir, error):
+    edit, patterns = ERRORS[error]
+    status, text, untouched, case = broken(
+        goodCase, workdir, re.sub(r"\W+", "_", error), edit)
+    assert status != 0, "demVofFoam accepted: " + error
+    for p in patterns:
+        assert re.search(p, text), "no %r in the message:\n%s" % (
+            p, text[-3000:])
+    assert untouched, "an existing time directory changed"
+
+
+def test_good_case_restarts(goodCase, workdir):
+    """The unbroken copy continues from its latest time (the checks above
+    are about the input, not the case)."""
+    status, text, untouched, case = broken(goodCase, workdir, "none",
+                                           lambda c: None)
+    assert status == 0, text[-2000:]
+    assert "restarting LIGGGHTS" in text

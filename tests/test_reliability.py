@@ -1,0 +1,453 @@
+"""Reliability: restarts repeat the uninterrupted run, signals write a
+complete state, grains leaving the mesh are removed and counted, packing at
+the void-fraction floor stays stable, divergence stops the run with the
+last written time intact.
+
+The landslide cases start from the settled pile of the short Watts
+tutorial (soft grains, E = 5e7 Pa) and run for a few tenths of a second.
+"""
+
+import os
+import re
+import shutil
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import demvofplot
+import dem
+import foam
+
+FIELDS = ("U", "p_rgh", "alpha.water", "phi", "voidFraction")
+FOOTER = "// ************************************************************************* //"
+
+
+@pytest.fixture(scope="module")
+def slideBase(tutorial, workdir):
+    """The short Watts case at t = 0 (mesh, settled pile), no outputs."""
+    src = tutorial("landslide/watts1997").path
+    dst = Path(workdir) / "reliability_base"
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(src, dst, symlinks=True, ignore=shutil.ignore_patterns(
+        "log.*", "processor*", "postProcessing", "*.png", "VTK", "runs",
+        "settle", "summary.txt", "[1-9]*", "0.[0-9]*", "log.liggghts*"))
+    return foam.Case(dst)
+
+
+def slide(base, workdir, name, endTime, writeInterval=0.1, extra=""):
+    dst = Path(workdir) / ("reliability_" + name)
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(base.path, dst, symlinks=True)
+    case = foam.Case(dst)
+    (dst / "system" / "controlDict.variant").write_text(
+        "endTime %g; writeInterval %g; %s\n" % (endTime, writeInterval, extra))
+    return case
+
+
+def clone(case, workdir, name, upto):
+    """A copy of a finished case with its outputs up to time `upto`."""
+    dst = Path(workdir) / ("reliability_" + name)
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(case.path, dst, symlinks=True, ignore=shutil.ignore_patterns(
+        "log.*", "postProcessing", "VTK"))
+    new = foam.Case(dst)
+    for root in [dst] + sorted(dst.glob("processor*")):
+        for t in foam.Case(root).times():
+            if float(t) > float(upto) + 1e-12:
+                shutil.rmtree(root / t)
+    return new
+
+
+def final_particles(case):
+    series = dem.particle_series(case)
+    return series[-1]
+
+
+# ---------------------------------------------------------------- restart
+
+
+@pytest.fixture(scope="module")
+def continuous(slideBase, workdir):
+    case = slide(slideBase, workdir, "continuous", 0.3)
+    case.run("demVofFoam")
+    return case
+
+
+@pytest.fixture(scope="module")
+def restarted(continuous, workdir):
+    """Stopped at the first write time, restarted to the end."""
+    first = continuous.times()[1]
+    case = clone(continuous, workdir, "restarted", first)
+    case.run("demVofFoam")
+    return case, first
+
+
+def test_restart_fields_identical(continuous, restarted):
+    """Every write time after the restart holds the same fields, bit for bit
+    (binary output): the restart is exact, tolerance zero."""
+    case, first = restarted
+    later = [t for t in continuous.times() if float(t) > float(first)]
+    assert later and case.times()[-len(later):] == later
+    log = case.log("demVofFoam")
+    assert "DEM: restarting LIGGGHTS from" in log
+    for t in later:
+        for f in FIELDS:
+            a = (continuous.path / t / f).read_bytes()
+            b = (case.path / t / f).read_bytes()
+            assert a == b, "%s/%s differs after the restart" % (t, f)
+
+
+def test_restart_particles_identical(continuous, restarted):
+    """The grains' positions and velocities at the end are the same."""
+    case, _ = restarted
+    ta, a = final_particles(continuous)
+    tb, b = final_particles(case)
+    assert ta == tb
+    assert np.array_equal(a["id"], b["id"]) and a["id"].size == 202
+    assert np.array_equal(a["points"], b["points"])
+    assert np.array_equal(a["velocity"], b["velocity"])
+
+
+def test_restart_gauges_identical(continuous, restarted):
+    """The wave-gauge series after the restart are the same numbers."""
+    case, first = restarted
+    ta, ea = demvofplot.elevation(continuous.path)
+    tb, eb = demvofplot.elevation(case.path)
+    keep = ta > float(first) + 1e-12
+    assert np.array_equal(ta[keep], tb)
+    assert np.array_equal(ea[keep], eb)
+
+
+def test_fluid_only_restart_identical(workdir):
+    """Without solids (interFoam's equations): a dam break stopped at
+    0.1 s and restarted gives the same bits at 0.2 s."""
+    case = foam.Case.copy(foam.CASES / "tank", workdir / "restartFluid")
+    sf = case.path / "system" / "setFieldsDict"
+    sf.write_text(sf.read_text().replace("box (-1 -1 -1) (1 1 0.26);",
+                                         "box (-1 -1 -1) (0.2 1 0.3);"))
+    for k, v in (("writeFormat", "binary"), ("endTime", 0.2),
+                 ("writeInterval", 0.1)):
+        case.foam_dict("system/controlDict", k, v)
+    case.run("blockMesh")
+    case.run("setFields")
+    case.run("demVofFoam")
+    again = clone(case, workdir, "restartFluidAgain", 0.1)
+    again.foam_dict("system/controlDict", "startFrom", "latestTime")
+    again.run("demVofFoam")
+    last = case.latest_time()
+    assert again.latest_time() == last and float(last) > 0.19
+    for f in ("U", "p_rgh", "alpha.water", "phi"):
+        assert (case.path / last / f).read_bytes() == \
+            (again.path / last / f).read_bytes(), f
+
+
+def test_purgeWrite_removes_DEM_restart(slideBase, workdir):
+    """purgeWrite 1 keeps only the last time, its LIGGGHTS restart with it."""
+    case = slide(slideBase, workdir, "purge", 0.06, 0.02, "purgeWrite 1;")
+    case.run("demVofFoam")
+    times = [t for t in case.times() if t != "0"]
+    assert len(times) == 1 and float(times[0]) == pytest.approx(0.06, abs=1e-3)
+    assert (case.path / times[0] / "DEM" / "liggghts.restart").is_file()
+
+
+# ------------------------------------------------------- parallel restart
+
+
+@pytest.fixture(scope="module")
+def parallel(slideBase, workdir):
+    """2 ranks to 0.2 s, writing at 0.1 s and 0.2 s."""
+    case = slide(slideBase, workdir, "parallel", 0.2)
+    case.run("decomposePar")
+    case.run("demVofFoam", np=2)
+    return case
+
+
+def test_parallel_restart_identical(parallel, workdir):
+    """Stopped at 0.1 s and restarted on 2 ranks: the processor fields at
+    the end are the same bits (the LIGGGHTS restart is in processor0)."""
+    proc0 = foam.Case(parallel.path / "processor0")
+    first = proc0.times()[1]
+    assert (proc0.path / first / "DEM" / "liggghts.restart").is_file()
+    case = clone(parallel, workdir, "parallelRestarted", first)
+    case.run("demVofFoam", np=2)
+    last = proc0.times()[-1]
+    for p in ("processor0", "processor1"):
+        for f in FIELDS:
+            a = (parallel.path / p / last / f).read_bytes()
+            b = (case.path / p / last / f).read_bytes()
+            assert a == b, "%s/%s/%s differs after the restart" % (p, last, f)
+
+
+def test_reconstructed_restart_continues_in_serial(parallel, workdir):
+    """reconstructPar at 0.1 s, then a serial run from there: it finds the
+    LIGGGHTS restart under processor0, has all 202 grains, and its gauges
+    over the next 0.05 s follow the parallel run's to 1e-5 m (elevations
+    are of order 1e-3 m; the two runs differ by round-off only, from sums
+    over the ranks in another order, which the contacts amplify)."""
+    first = foam.Case(parallel.path / "processor0").times()[1]
+    case = clone(parallel, workdir, "reconstructed", first)
+    case.run("reconstructPar", "-latestTime")
+    (case.path / "system" / "controlDict.variant").write_text(
+        "endTime %g; writeInterval 1;\n" % (float(first) + 0.05))
+    case.run("demVofFoam")
+    log = case.log("demVofFoam")
+    assert re.search(r"DEM: restarting LIGGGHTS from \S*processor0/%s/DEM"
+                     % re.escape(first), log)
+    assert re.search(r"DEM coupling: 202 particles", log)
+    tp, ep = demvofplot.elevation(parallel.path)
+    ts, es = demvofplot.elevation(case.path)
+    assert ts.size >= 8
+    for k, t in enumerate(ts):
+        j = np.argmin(np.abs(tp - t))
+        assert abs(tp[j] - t) < 1e-9
+        assert np.max(np.abs(ep[j] - es[k])) < 1e-5
+
+
+# ----------------------------------------------------------------- signals
+
+
+def run_and_signal(case, sig, after, np=1):
+    """Start demVofFoam, send sig once the log passes t = after; return the
+    exit status and the log."""
+    logfile = case.path / "log.demVofFoam"
+    args = ["demVofFoam"]
+    if np > 1:
+        args = ["mpirun", "--oversubscribe", "-np", str(np)] + args + [
+            "-parallel"]
+    with open(logfile, "w") as out:
+        proc = subprocess.Popen(args, cwd=case.path, stdout=out,
+                                stderr=subprocess.STDOUT,
+                                env=dict(os.environ, PWD=str(case.path)))
+        deadline = time.time() + 300
+        while time.time() < deadline and proc.poll() is None:
+            times = re.findall(r"^Time = (\S+)", logfile.read_text(),
+                               re.MULTILINE)
+            if times and float(times[-1]) > after:
+                break
+            time.sleep(0.2)
+        assert proc.poll() is None, "the run ended before the signal"
+        if np > 1:
+            # the ranks themselves (mpirun would kill them after a delay)
+            pids = subprocess.run(["pgrep", "-P", str(proc.pid)],
+                                  capture_output=True, text=True).stdout
+            for pid in pids.split():
+                os.kill(int(pid), sig)
+        else:
+            proc.send_signal(sig)
+        status = proc.wait(timeout=300)
+    return status, logfile.read_text()
+
+
+def check_complete(root, t, fields=FIELDS):
+    """Every field of time t is complete (ends with OpenFOAM's footer)."""
+    for f in fields + ("uniform/time",):
+        text = (root / t / f).read_bytes()
+        assert text.rstrip().endswith(FOOTER.encode()), (
+            "%s/%s/%s is not complete" % (root, t, f))
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT],
+                         ids=["SIGTERM", "SIGINT"])
+def test_signal_writes_complete_state(slideBase, workdir, sig):
+    """A signal mid-run: exit status 0, the time of that step written with
+    all fields, the grains and the LIGGGHTS restart; a restart from it
+    continues."""
+    case = slide(slideBase, workdir, "signal_" + sig.name, 5.0, 10.0)
+    status, log = run_and_signal(case, sig, 0.05)
+    assert status == 0, log[-2000:]
+    assert "Signal received: writing time" in log
+    t = case.latest_time()
+    assert 0.05 < float(t) < 1.0
+    check_complete(case.path, t)
+    assert (case.path / t / "DEM" / "liggghts.restart").stat().st_size > 0
+    ts, parts = final_particles(case)
+    assert ts == pytest.approx(float(t), abs=1e-9) and parts["id"].size == 202
+
+    (case.path / "system" / "controlDict.variant").write_text(
+        "endTime %g; writeInterval 10;\n" % (float(t) + 0.01))
+    case.run("demVofFoam", log="demVofFoam_restart")
+    assert "DEM: restarting LIGGGHTS from" in case.log("demVofFoam_restart")
+
+
+def test_signal_parallel(slideBase, workdir):
+    """SIGTERM to the ranks of a 2-rank run: both stop after the same step,
+    both processor directories hold that time, complete."""
+    case = slide(slideBase, workdir, "signal_parallel", 5.0, 10.0)
+    case.run("decomposePar")
+    status, log = run_and_signal(case, signal.SIGTERM, 0.05, np=2)
+    assert status == 0, log[-2000:]
+    t0 = foam.Case(case.path / "processor0").latest_time()
+    t1 = foam.Case(case.path / "processor1").latest_time()
+    assert t0 == t1 and float(t0) > 0.05
+    for p in ("processor0", "processor1"):
+        check_complete(case.path / p, t0)
+    assert (case.path / "processor0" / t0 / "DEM" / "liggghts.restart").is_file()
+
+
+# ------------------------------------------------------ faults in a run
+
+
+def test_grains_leaving_through_open_boundary(workdir):
+    """Grains that sink out through an open bottom are removed from LIGGGHTS
+    and counted; the run goes on to its end. 18 grains of 2 mm (2500 kg/m3)
+    in a water column whose bottom is an outlet (fixed p_rgh); LIGGGHTS'
+    domain reaches below it, with no wall there."""
+    L = (0.02, 0.02, 0.04)
+    case = dem.dem_box(
+        workdir, "leaving", L, (4, 4, 8),
+        "lattice sc 0.005\n"
+        "region box block 0.0025 0.0175 0.0025 0.0175 0.03 0.038 units box\n"
+        "create_atoms 1 region box\n"
+        "set atom * diameter 0.002 density 2500",
+        ENDTIME=0.5, DELTAT=1e-3, MAXDELTAT=2e-3, WRITEINTERVAL=0.25,
+        VOIDFRACTION="divided")
+    p = case.path
+    text = (p / "system/blockMeshDict").read_text()
+    text = text.replace("(0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7));",
+                        "(0 1 5 4) (3 7 6 2) (4 5 6 7));\n    }\n"
+                        "    outlet\n    {\n        type patch;\n"
+                        "        faces ((0 3 2 1));")
+    (p / "system/blockMeshDict").write_text(text)
+    for f, bc in (("U", "type pressureInletOutletVelocity; value uniform (0 0 0);"),
+                  ("p_rgh", "type fixedValue; value uniform 0;"),
+                  ("alpha.water", "type inletOutlet; inletValue uniform 1; "
+                                  "value uniform 1;")):
+        t = (p / "0" / f).read_text()
+        t = t.replace("boundaryField\n{", "boundaryField\n{\n    outlet { %s }"
+                      % bc)
+        (p / "0" / f).write_text(t)
+    dem_in = (p / "DEM/in.liggghts").read_text()
+    dem_in = dem_in.replace("0 %s units box" % L[2], "-0.02 %s units box" % L[2])
+    dem_in = re.sub(r"fix walls all wall/gran .* zplane 0\.0\n", "", dem_in)
+    (p / "DEM/in.liggghts").write_text(dem_in)
+    case.run("blockMesh")
+    case.run("demVofFoam")
+    log = case.log("demVofFoam")
+    removed = foam.log_values(log, r"removed (\d+) particles that left")
+    total = foam.log_values(log, r"particles that left the fluid mesh \((\d+)")
+    n0 = int(re.search(r"DEM: LIGGGHTS .*?, (\d+) particles", log).group(1))
+    assert n0 == 18
+    assert removed.sum() == n0 and total[-1] == n0
+    t, parts = final_particles(case)
+    assert parts.get("id", np.array([])).size == 0
+    # the water that came in through the outlet took the grains' place:
+    # the liquid volume grew by exactly their volume (1e-6: the solver's
+    # tolerances)
+    vol = foam.liquid_volume_history(log)
+    grains = n0 * np.pi / 6 * 0.002**3
+    gained = vol[-1, 0] - vol[0, 0] / (1 + vol[0, 1])
+    assert gained == pytest.approx(grains, rel=1e-6)
+
+
+def test_packing_at_void_fraction_floor_is_stable(workdir):
+    """A settled bed of 729 grains (simple cubic, eps about 0.48) in a
+    closed box of water, with the floor of eps_p raised to 0.6: the floor
+    acts in the whole bed.  The floor conserves the grains' volume (the
+    fluid's open volume equals the true one to 1e-5), so no air pocket
+    opens in the closed box (alpha >= 0.999), the water stays nearly at
+    rest (max |U| below 2 cm/s, a tenth of the grains' settling speed),
+    liquid is conserved to round-off and the drag balance is exact."""
+    case = dem.dem_box(
+        workdir, "floor", (0.02, 0.02, 0.04), (4, 4, 8),
+        "lattice sc 0.0021\n"
+        "region box block 0.0011 0.019 0.0011 0.019 0.0011 0.019 units box\n"
+        "create_atoms 1 region box\n"
+        "set atom * diameter 0.002 density 2500",
+        ENDTIME=0.6, DELTAT=1e-3, MAXDELTAT=2e-3, WRITEINTERVAL=0.3,
+        VOIDFRACTION="divided")
+    cp = case.path / "constant/couplingProperties"
+    cp.write_text(cp.read_text().replace("type        divided;",
+                                         "type        divided;\n    minimum 0.6;"))
+    case.run("blockMesh")
+    case.run("demVofFoam")
+    log = case.log("demVofFoam")
+    mins = foam.log_values(log, r"min\(eps_p\) (\S+)")
+    assert np.min(mins) == pytest.approx(0.6, abs=1e-12)
+    V = case.cell_volumes()
+    grains = 729 * np.pi / 6 * 0.002**3
+    for t in case.times()[1:]:
+        eps = case.field("voidFraction", t)
+        assert (eps * V).sum() == pytest.approx(V.sum() - grains, rel=1e-5)
+        assert case.field("alpha.water", t).min() > 0.999
+    U = case.field("U")
+    assert np.max(np.linalg.norm(U, axis=1)) < 2e-2
+    bal = dem.coupling_balance(log)
+    assert np.max(bal) < 1e-10
+    vol = foam.liquid_volume_history(log)
+    assert np.max(np.abs(vol[:, 1])) < 1e-9
+
+
+@pytest.fixture(scope="module")
+def tank(workdir):
+    """A dam break in the 2D tank, written at 0.1 s, continued with a time
+    step 100 times too large."""
+    case = foam.Case.copy(foam.CASES / "tank", workdir / "diverging")
+    sf = case.path / "system" / "setFieldsDict"
+    sf.write_text(sf.read_text().replace("box (-1 -1 -1) (1 1 0.26);",
+                                         "box (-1 -1 -1) (0.2 1 0.3);"))
+    case.run("blockMesh")
+    case.run("setFields")
+    case.foam_dict("system/controlDict", "endTime", 0.1)
+    case.foam_dict("system/controlDict", "writeInterval", 0.1)
+    case.run("demVofFoam")
+    return case
+
+
+def diverge(tank, workdir, name, edit=None, **controls):
+    dst = Path(workdir) / ("diverging_" + name)
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(tank.path, dst, symlinks=True)
+    case = foam.Case(dst)
+    before = {f: f.read_bytes() for f in (dst / "0.1").rglob("*")
+              if f.is_file()}
+    for k, v in dict(dict(startFrom="latestTime", endTime=1,
+                          writeInterval=0.05), **controls).items():
+        case.foam_dict("system/controlDict", k, v)
+    if edit:
+        edit(case)
+    proc = case.run("demVofFoam", check=False)
+    after = {f: f.read_bytes() for f in (dst / "0.1").rglob("*")
+             if f.is_file()}
+    return proc.returncode, case.log("demVofFoam"), before == after, case
+
+
+def test_exploding_velocity_stops_with_message(tank, workdir):
+    """A negative water viscosity (an input that makes the momentum equation
+    unstable): the velocity explodes within a few steps; the run stops
+    with a message naming the last good write time (0.1), which is
+    unchanged, and nothing later is written.  Whether the velocity first
+    passes maxVelocity or becomes a floating point exception, the message
+    says so."""
+    def negative_nu(case):
+        tp = case.path / "constant" / "transportProperties"
+        text = tp.read_text()
+        new = re.sub(r"(water\s*\{[^}]*?nu\s+)[^;]+;", r"\g<1>-0.05;", text)
+        assert new != text
+        tp.write_text(new)
+    status, log, same, case = diverge(tank, workdir, "explode", edit=negative_nu,
+                                      writeInterval=1)
+    assert status != 0
+    assert re.search(r"(velocity diverged|floating point exception)", log)
+    assert re.search(r"last written time, 0\.1,", log), log[-2000:]
+    assert same
+    assert case.times() == ["0", "0.1"]
+
+
+def test_maxVelocity_stops_with_message(tank, workdir):
+    """maxVelocity 0.05 m/s (controlDict): the dam break exceeds it at once;
+    the message names the value, the file and the last written time."""
+    status, log, same, case = diverge(tank, workdir, "maxVelocity",
+                                      maxVelocity=0.05)
+    assert status != 0
+    assert "The fluid velocity diverged" in log
+    assert re.search(r"maxVelocity 0\.05 in .*controlDict", log)
+    assert re.search(r"last written time, 0\.1,", log)
+    assert same and case.times() == ["0", "0.1"]
