@@ -1,0 +1,76 @@
+"""tutorials/landslide/startingHeight, short variant (0.8 s each, soft
+grains): the paper's application cases, water 10 cm deep, the same pile
+starting below, at and above the surface."""
+
+import numpy as np
+import pytest
+
+import demvofplot
+import foam
+
+STARTS = ["below", "at", "above"]
+
+
+@pytest.fixture(scope="module")
+def runs(tutorial):
+    case = tutorial("landslide/startingHeight")
+    return {s: case.path / "runs" / s for s in STARTS}
+
+
+def motion(run):
+    data = demvofplot.read_series(run, "motion", "liquidMotion.dat")
+    return {"Umax": data[:, 1], "kineticEnergy": data[:, 2],
+            "circulation": data[:, 3]}
+
+
+@pytest.mark.parametrize("start", STARTS)
+def test_liquid_volume(runs, start):
+    """sum(eps alpha V) changes by less than 0.1 % in every run."""
+    t, v = demvofplot.liquid_volume(runs[start])
+    assert t[-1] == pytest.approx(0.8, abs=0.01)
+    assert np.max(np.abs(v / v[0] - 1)) < 1e-3
+
+
+@pytest.mark.parametrize("start", STARTS)
+def test_liquid_budget(runs, start):
+    """The volume plus the liquid that left through the radiation boundary
+    is constant to 1e-6 relative (round-off and the 8-digit output)."""
+    t, v = demvofplot.liquid_volume(runs[start])
+    q = demvofplot.read_series(runs[start], "liquidOutflow",
+                               "surfaceFieldValue.dat")
+    assert np.allclose(q[:, 0], t)
+    dt = np.diff(np.concatenate([[0.0], t]))
+    budget = v + np.cumsum(q[:, 1] * dt)
+    V0 = v[0] + q[0, 1] * dt[0]
+    assert np.max(np.abs(budget / V0 - 1)) < 1e-6
+
+
+def test_min_faces_stable_for_start_above_water(runs):
+    """With the min face porosity the pile that starts above the water
+    enters it without trouble: the run ends, alpha stays within [0, 1]
+    (1e-3), the water never moves faster than free fall from the pile's
+    height allows (sqrt(2 g 0.2 m) = 2 m/s)."""
+    text = (runs["above"] / "log.demVofFoam").read_text()
+    assert "End" in text.splitlines()[-2:] or text.rstrip().endswith("End")
+    bounds = foam.alpha_bounds(text)
+    assert bounds[:, 0].min() > -1e-3 and bounds[:, 1].max() < 1 + 1e-3
+    assert motion(runs["above"])["Umax"].max() < 2.0
+
+
+@pytest.mark.parametrize("measure", ["circulation", "kineticEnergy"])
+def test_circulation_grows_with_starting_height(runs, measure):
+    """The peak of the circulation (vorticity magnitude integrated over the
+    water) and of the water's kinetic energy grows from below to at to
+    above the surface (the paper: the higher the start, the larger the
+    circulation and the faster the flow).  The third measure, the largest
+    speed of any water cell, is not tested: it has single-step spikes (see
+    the tutorial's README)."""
+    peaks = [motion(runs[s])[measure].max() for s in STARTS]
+    assert peaks[0] < peaks[1] < peaks[2], peaks
+
+
+def test_figures_written(tutorial):
+    case = tutorial("landslide/startingHeight")
+    for name in ["elevation.png", "circulation.png"] + [
+            "snapshots_%s.png" % s for s in STARTS]:
+        assert (case.path / name).stat().st_size > 10000
