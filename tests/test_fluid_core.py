@@ -9,6 +9,7 @@
 
 import os
 import re
+import subprocess
 
 import numpy as np
 import pytest
@@ -60,17 +61,62 @@ def test_damBreak_runs_unchanged(damBreak):
 def test_damBreak_matches_interFoam(damBreak, field):
     """At 0.2 s the fields agree with interFoam cell by cell.
 
-    Tolerance 1e-12 (absolute, alpha and U; p_rgh 1e-9 Pa): with no solid
-    every porosity factor is exactly 1.0, a multiplication by 1.0 is exact
-    in IEEE arithmetic, and demVofFoam performs interFoam's operations in
-    interFoam's order, so the results are expected to be bitwise equal;
-    the tolerance only allows for the 17-digit ascii round trip.
+    With no solid every porosity factor is exactly 1.0 and demVofFoam
+    performs interFoam's operations in interFoam's order, with one
+    deliberate exception: its cell reconstruction of face fluxes does not
+    write into the field it reads (docs/numerics.md).  On this axis-aligned
+    mesh that changes only products with off-diagonal geometric terms of
+    order 1e-20, so the two solvers differ by round-off grown over 0.2 s.
+    Tolerances (absolute): 1e-9 for alpha and U, 1e-6 Pa for p_rgh
+    (water column pressures ~1e3 Pa).
     """
     ref = damBreak["interFoam"].field(field, "0.2")
     new = damBreak["demVofFoam"].field(field, "0.2")
     assert ref.shape == new.shape
-    tol = 1e-9 if field == "p_rgh" else 1e-12
+    tol = 1e-6 if field == "p_rgh" else 1e-9
     assert np.max(np.abs(ref - new)) <= tol
+
+
+# --------------------------------------------------------------------------
+# Water at rest in a sheared, rotated tank
+# --------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def tiltedTank(workdir):
+    """The closed tank full of water at rest, on a mesh sheared by 22
+    degrees and rotated by 30 degrees about y, with thin cells (2 cm by
+    7 mm); 0.1 s at a fixed time step of 1 ms.
+
+    On such cells OpenFOAM v1912's fvc::reconstruct returns wrong cell
+    vectors with GCC 12 (it writes into the field it reads), and a PISO
+    loop built on it diverges within a few steps (docs/numerics.md)."""
+    case = foam.Case.copy(foam.CASES / "tank", workdir / "tiltedTank")
+    bmd = case.path / "system" / "blockMeshDict"
+    text = bmd.read_text()
+    text = text.replace("(0 0 0.4) (0.5 0 0.4) (0.5 0.02 0.4) (0 0.02 0.4)",
+                        "(0.16 0 0.4) (0.66 0 0.4) (0.66 0.02 0.4) "
+                        "(0.16 0.02 0.4)")
+    text = text.replace("(25 1 20)", "(25 1 60)")
+    bmd.write_text(text)
+    case.run("blockMesh")
+    case.run("transformPoints", "-rotate-angle", "((0 1 0) 30)")
+    case.foam_dict("0/alpha.water", "internalField", "uniform 1")
+    subprocess.run(["foamDictionary", "-entry", "PIMPLE.pRefPoint",
+                    "-remove", "system/fvSolution"], cwd=case.path,
+                   check=True, stdout=subprocess.DEVNULL)
+    case.foam_dict("system/fvSolution", "PIMPLE.pRefCell", 0)
+    case.foam_dict("system/controlDict", "endTime", 0.1)
+    case.foam_dict("system/controlDict", "writeInterval", 0.1)
+    case.foam_dict("system/controlDict", "adjustTimeStep", "no")
+    case.run("demVofFoam")
+    return case
+
+
+def test_tilted_tank_stays_at_rest(tiltedTank):
+    """Hydrostatic rest is exact on any mesh: after 100 steps no cell
+    moves faster than 1e-6 m/s (round-off is ~1e-12 m/s)."""
+    U = tiltedTank.field("U", "0.1")
+    assert np.max(np.linalg.norm(U, axis=1)) < 1e-6
 
 
 # --------------------------------------------------------------------------

@@ -22,7 +22,7 @@
     {
         volVectorField forces
         (
-            fvc::reconstruct
+            demVof::reconstruct
             (
                 (
                     epsfForce

@@ -50,6 +50,7 @@ Description
 #include "zeroGradientFvPatchFields.H"
 #include "fixedValueFvPatchFields.H"
 #include "solidPhase.H"
+#include "reconstruct.H"
 #include "voidFractionLevels.H"
 #include "IFstream.H"
 #include "stopSignals.H"

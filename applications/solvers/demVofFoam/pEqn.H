@@ -68,7 +68,7 @@
             p_rgh.relax();
 
             U = HbyA
-              + rAU*fvc::reconstruct((phig - p_rghEqn.flux()/epsf)/rAUf);
+              + rAU*demVof::reconstruct((phig - p_rghEqn.flux()/epsf)/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
         }

@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "reconstruct.H"
+#include "fvcSurfaceIntegrate.H"
+#include "extrapolatedCalculatedFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::volVectorField> Foam::demVof::reconstruct
+(
+    const surfaceScalarField& ssf
+)
+{
+    const fvMesh& mesh = ssf.mesh();
+
+    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
+
+    // Named (not temporary) sums, so that nothing below writes into a
+    // field it reads
+    const volTensorField nS(fvc::surfaceSum(SfHat*mesh.Sf()));
+    const volVectorField nF(fvc::surfaceSum(SfHat*ssf));
+
+    // Field-level inverse: it keeps OpenFOAM's treatment of the empty
+    // direction of two-dimensional meshes
+    const tensorField invNS(inv(nS.primitiveField()));
+
+    tmp<volVectorField> tresult
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "reconstruct(" + ssf.name() + ')',
+                ssf.instance(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedVector(ssf.dimensions()/dimArea, Zero),
+            extrapolatedCalculatedFvPatchField<vector>::typeName
+        )
+    );
+
+    vectorField& result = tresult.ref().primitiveFieldRef();
+
+    forAll(result, celli)
+    {
+        const tensor& t = invNS[celli];
+        const vector& f = nF[celli];
+
+        result[celli] = vector
+        (
+            t.xx()*f.x() + t.xy()*f.y() + t.xz()*f.z(),
+            t.yx()*f.x() + t.yy()*f.y() + t.yz()*f.z(),
+            t.zx()*f.x() + t.zy()*f.y() + t.zz()*f.z()
+        );
+    }
+
+    tresult.ref().correctBoundaryConditions();
+
+    return tresult;
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::demVof::reconstruct
+(
+    const tmp<surfaceScalarField>& tssf
+)
+{
+    tmp<volVectorField> tresult(reconstruct(tssf()));
+    tssf.clear();
+    return tresult;
+}
+
+
+// ************************************************************************* //
