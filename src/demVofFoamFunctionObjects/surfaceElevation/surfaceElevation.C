@@ -15,6 +15,7 @@ License
 #include "volFields.H"
 #include "uniformDimensionedFields.H"
 #include "checkKeywords.H"
+#include "convexPolyhedron.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -96,6 +97,8 @@ void Foam::functionObjects::surfaceElevation::calcChords()
 
     cells_.setSize(locations_.size());
     lengths_.setSize(locations_.size());
+    lows_.setSize(locations_.size());
+    cellRange_.setSize(locations_.size());
     entry_.setSize(locations_.size());
 
     forAll(locations_, gaugei)
@@ -107,6 +110,8 @@ void Foam::functionObjects::surfaceElevation::calcChords()
 
         DynamicList<label> cells;
         DynamicList<scalar> lengths;
+        DynamicList<scalar> lows;
+        DynamicList<FixedList<scalar, 2>> ranges;
         scalar lowest = GREAT;
 
         forAll(mesh_.cells(), celli)
@@ -155,14 +160,29 @@ void Foam::functionObjects::surfaceElevation::calcChords()
 
             if (tMax > tMin)
             {
+                FixedList<scalar, 2> range({GREAT, -GREAT});
+                for (const label facei : c)
+                {
+                    for (const label pointi : faces[facei])
+                    {
+                        const scalar z = pts[pointi] & up_;
+                        range[0] = min(range[0], z);
+                        range[1] = max(range[1], z);
+                    }
+                }
+
                 cells.append(celli);
                 lengths.append(tMax - tMin);
+                lows.append((p & up_) + tMin);
+                ranges.append(range);
                 lowest = min(lowest, (p & up_) + tMin);
             }
         }
 
         cells_[gaugei].transfer(cells);
         lengths_[gaugei].transfer(lengths);
+        lows_[gaugei].transfer(lows);
+        cellRange_[gaugei].transfer(ranges);
         entry_[gaugei] = returnReduce(lowest, minOp<scalar>());
 
         if (entry_[gaugei] > 0.5*GREAT)
@@ -174,6 +194,52 @@ void Foam::functionObjects::surfaceElevation::calcChords()
                 << exit(FatalIOError);
         }
     }
+}
+
+
+Foam::scalar Foam::functionObjects::surfaceElevation::liquidChord
+(
+    const label gaugei,
+    const label i,
+    const scalar a
+) const
+{
+    const label celli = cells_[gaugei][i];
+    const scalar low = lows_[gaugei][i];
+    const scalar length = lengths_[gaugei][i];
+
+    scalar lo = cellRange_[gaugei][i][0];
+    scalar hi = cellRange_[gaugei][i][1];
+
+    const scalar volume =
+        convexPolyhedron::cellVolumeInside
+        (
+            mesh_, celli, List<convexPolyhedron::halfSpace>()
+        );
+    const scalar target = a*volume;
+
+    // Bisection to 1e-7 of the cell's height (24 halvings)
+    List<convexPolyhedron::halfSpace> below(1);
+    for (label iter = 0; iter < 24; ++iter)
+    {
+        const scalar mid = 0.5*(lo + hi);
+        below[0] = convexPolyhedron::halfSpace(up_, mid*up_);
+
+        if
+        (
+            convexPolyhedron::cellVolumeInside(mesh_, celli, below)
+          < target
+        )
+        {
+            lo = mid;
+        }
+        else
+        {
+            hi = mid;
+        }
+    }
+
+    return min(max(0.5*(lo + hi) - low, scalar(0)), length);
 }
 
 
@@ -301,10 +367,23 @@ bool Foam::functionObjects::surfaceElevation::write()
         const labelList& cells = cells_[gaugei];
         const scalarList& lengths = lengths_[gaugei];
 
+        // Cells the surface does not cut are all liquid or all air to
+        // this tolerance
+        const scalar tol = 1e-6;
+
         scalar liquid = 0;
         forAll(cells, i)
         {
-            liquid += alpha[cells[i]]*lengths[i];
+            const scalar a = alpha[cells[i]];
+
+            if (a >= 1 - tol)
+            {
+                liquid += a*lengths[i];
+            }
+            else if (a > tol)
+            {
+                liquid += liquidChord(gaugei, i, a);
+            }
         }
         reduce(liquid, sumOp<scalar>());
 

@@ -23,13 +23,18 @@ Description
     At each gauge the vertical line through the mesh is cut, once, into its
     chords through the cells; the surface height is
 
-        h = z_entry + sum_cells(alpha_c L_c)
+        h = z_entry + sum_cells(l_c)
 
     with z_entry the lowest point of the line inside the mesh (the bottom,
-    or the slope surface when solid cells are removed) and L_c the chord
-    length in cell c, exact for a horizontal interface.  The line is
-    assumed filled with liquid from below (no air below the surface).  The
-    elevation written is h - stillLevel.
+    or the slope surface when solid cells are removed) and l_c the liquid
+    part of the chord in cell c: all of it (alpha = 1), none (alpha = 0),
+    or, in a cell the surface cuts, the part below the horizontal plane
+    that leaves the cell's liquid volume alpha V below it (found by
+    bisection on the cell's exact volume under a plane).  That is exact for
+    a horizontal surface in any convex cell, inclined or sheared ones of a
+    body-fitted mesh included; on a Cartesian grid it is alpha times the
+    chord.  The line is assumed filled with liquid from below (no air below
+    the surface).  The elevation written is h - stillLevel.
 
     "Vertical" is opposite to gravity (constant/g) unless direction is
     given.  Gauges are moved by 1e-9 of the mesh size off cell faces and
@@ -62,6 +67,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "pointField.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -99,14 +105,31 @@ class surfaceElevation
         //- Chord lengths in those cells
         List<scalarList> lengths_;
 
+        //- Per gauge, the height where the line enters each of its cells
+        List<scalarList> lows_;
+
         //- Lowest height of each line inside the mesh (all processors)
         scalarList entry_;
+
+        //- Per gauge and cell, the heights of the cell's lowest and
+        //  highest points
+        List<List<FixedList<scalar, 2>>> cellRange_;
 
 
     // Private Member Functions
 
         //- Cut every gauge line into chords through the cells
         void calcChords();
+
+        //- Liquid part of the chord of gauge gaugei in its i-th cell, of
+        //  liquid fraction a: the chord below the horizontal plane that
+        //  leaves a times the cell's volume under it
+        scalar liquidChord
+        (
+            const label gaugei,
+            const label i,
+            const scalar a
+        ) const;
 
         //- Header of the output file
         void writeFileHeader(Ostream& os);
