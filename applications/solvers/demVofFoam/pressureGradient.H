@@ -3,7 +3,7 @@
 // face gradients, so that a grain in still water feels exactly its
 // buoyancy
 gradp =
-    fvc::reconstruct
+    demVof::reconstruct
     (
         (fvc::snGrad(p_rgh) + ghf*fvc::snGrad(rho))*mesh.magSf()
     )

@@ -74,6 +74,12 @@ Foam::cellLocator::cellLocator(const polyMesh& mesh)
         isBox_[celli] = (mag(bbVol - V[celli]) <= 1e-10*bbVol);
     }
 
+    // pointInCell, for cells that are not boxes, uses the tet base points,
+    // which OpenFOAM computes on first use with a parallel exchange: compute
+    // them here, on every rank, so that a rank locating particles never
+    // waits for ranks that locate none (body-fitted meshes deadlocked)
+    (void)mesh.tetBasePtIs();
+
     if (mesh.nCells() == 0)
     {
         return;
