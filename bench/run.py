@@ -4,11 +4,29 @@ machine drift cancels; ratios of medians are reported.
 
 Usage (project environment sourced, demVofFoam built):
 
+    bench/run.py all                  # every benchmark below, in turn
     bench/run.py fluid [--repeats N] [--refine R]
+    bench/run.py coupling [--repeats N]
+    bench/run.py scaling
+    bench/run.py parallel [--repeats N]
+    bench/run.py mppic [--repeats N]
 
 Benchmarks:
-  fluid   demVofFoam with no solids against interFoam, per time step, on
-          OpenFOAM's damBreak refined R times in x and y (default 2).
+  fluid     demVofFoam with no solids against interFoam, per time step, on
+            OpenFOAM's damBreak refined R times in x and y (default 2).
+  coupling  the Watts (1997) slide (full-stiffness grains, from the settled
+            pile) coupled against the same case with the coupling switched
+            off (no particles), per time step, and the split of a coupled
+            step into DEM, mapping, forces, exchange and fluid solve.
+  scaling   cost per cell-step and per particle-step as the mesh grows 8
+            and 64 times and the grains 10 and 100 times (to 100 000).
+  parallel  the Watts slide (soft grains) on two MPI ranks against one,
+            wall-clock time to the same simulated time.
+  mppic     MPPICInterFoam with one parcel per grain (202), started where
+            the settled DEM pile is, on the same slope geometry (the
+            Cartesian mesh with the fully solid cells removed; MPPIC has no
+            static porosity) against the coupled demVofFoam, CPU time to
+            the same simulated time.
 
 Results go to bench/results/<name>.json and .md with the machine's
 description.  Timing is the solver's own ExecutionTime (CPU seconds), from
@@ -156,6 +174,340 @@ def bench_fluid(args):
     return ratio <= 1.15
 
 
+SPLIT = ("DEM", "mapping", "forces", "exchange", "fluid")
+
+
+def coupling_split(logtext):
+    """Summed seconds of each part of the coupled steps (the solver's own
+    timers, printed at every coupling), over the time steps only."""
+    rows = re.findall(r"time: DEM (\S+) s, mapping (\S+) s, forces (\S+) s,"
+                      r" exchange (\S+) s, fluid (\S+) s", logtext)
+    rows = [[float(x) for x in r] for r in rows][1:]    # not the start
+    if not rows:
+        raise RuntimeError("no coupling timers in the log")
+    return {k: sum(r[i] for r in rows) for i, k in enumerate(SPLIT)}
+
+
+def watts_case(work, variant):
+    """The Watts tutorial with its settled pile, ready for the slide:
+    variant 'full' (table 1 grains) or 'short' (soft grains)."""
+    src = Path(os.environ["DEMVOF_PROJECT_DIR"]) / "tutorials/landslide/watts1997"
+    case = work / ("watts_" + variant)
+    if (case / "DEM" / "pile.restart").is_file():
+        return case
+    if case.exists():
+        shutil.rmtree(case)
+    shutil.copytree(src, case)
+    args = ["./Allrun", "-prepare"] + (["-short"] if variant == "short" else [])
+    print("  preparing the Watts case (%s): mesh, settling" % variant,
+          flush=True)
+    run(args, case, "Allrun")
+    return case
+
+
+def slide_copy(base, work, name, endTime, particles=True):
+    case = work / name
+    if case.exists():
+        shutil.rmtree(case)
+    shutil.copytree(base, case, ignore=shutil.ignore_patterns(
+        "settle", "log.*", "postProcessing", "VTK", "processor*"))
+    (case / "system" / "controlDict.variant").write_text(
+        "endTime %g; writeInterval 100;\n" % endTime)
+    if not particles:
+        (case / "constant" / "couplingProperties").write_text(
+            "FoamFile { version 2.0; format ascii; class dictionary;"
+            " object couplingProperties; }\n"
+            "particles none;\nfaceVoidFraction { type min; }\n")
+    return case
+
+
+def alternate(variants, repeats, run_one):
+    """Run every variant `repeats` times, in alternating order; returns
+    {variant: [result, ...]}."""
+    out = {v: [] for v in variants}
+    for rep in range(repeats):
+        order = variants if rep % 2 == 0 else variants[::-1]
+        for v in order:
+            out[v].append(run_one(v, rep))
+    return out
+
+
+def bench_coupling(args):
+    work = Path(args.work) / "coupling"
+    work.mkdir(parents=True, exist_ok=True)
+    base = watts_case(work, "full")
+    T = args.slideTime
+
+    def run_one(v, rep):
+        case = slide_copy(base, work, v, T, particles=(v == "coupled"))
+        text = run(["demVofFoam"], case, "demVofFoam")
+        n, cpu = step_times(text)
+        res = {"steps": n, "seconds_per_step": cpu / n}
+        if v == "coupled":
+            split = coupling_split(text)
+            res["split_seconds_per_step"] = {k: x / n for k, x in
+                                             split.items()}
+        print("  %-9s run %d: %d steps, %.4f s/step"
+              % (v, rep + 1, n, cpu / n), flush=True)
+        return res
+
+    runs = alternate(["coupled", "uncoupled"], args.repeats, run_one)
+    med = {v: statistics.median(r["seconds_per_step"] for r in runs[v])
+           for v in runs}
+    split = {k: statistics.median(r["split_seconds_per_step"][k]
+                                  for r in runs["coupled"]) for k in SPLIT}
+    total = sum(split.values())
+    share = {k: split[k] / total for k in SPLIT}
+    overhead = share["mapping"] + share["forces"] + share["exchange"]
+    result = {
+        "benchmark": "coupling",
+        "description": "Watts slide, full-stiffness grains (DEM step 5e-7 s),"
+                       " %g s from the settled pile: coupled vs no particles,"
+                       " per time step; split of a coupled step" % T,
+        "repeats": args.repeats, "runs": runs,
+        "median_seconds_per_step": med,
+        "ratio_coupled_uncoupled": med["coupled"] / med["uncoupled"],
+        "split_median_seconds_per_step": split, "split_share": share,
+        "coupling_share": overhead, "limit_coupling_share": 0.15,
+        "machine": machine(),
+    }
+    md = ["# coupling: the Watts slide coupled and uncoupled", "",
+          "Full-stiffness grains (table 1, DEM step 5e-7 s), %g s of the "
+          "slide from the settled pile, %d alternating runs each; CPU "
+          "seconds per time step (ExecutionTime, first step to last)."
+          % (T, args.repeats), "",
+          "| run | steps | median s/step |", "| --- | --- | --- |"]
+    for v in ("coupled", "uncoupled"):
+        md.append("| %s | %d | %.4f |" % (v, runs[v][0]["steps"], med[v]))
+    md += ["", "**coupled / uncoupled = %.2f** per step" %
+           result["ratio_coupled_uncoupled"], "",
+           "Split of a coupled step (medians, s/step, solver timers):", "",
+           "| part | s/step | share |", "| --- | --- | --- |"]
+    for k in SPLIT:
+        md.append("| %s | %.5f | %.1f %% |" % (k, split[k], 100 * share[k]))
+    md += ["", "**coupling's own work (mapping + forces + exchange) = %.1f %%"
+           " of a coupled step** (limit 15 %%)" % (100 * overhead), "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "coupling")
+    print("coupling share %.3f, coupled/uncoupled %.2f"
+          % (overhead, result["ratio_coupled_uncoupled"]))
+    return overhead <= 0.15
+
+
+def scaling_case(work, name, n, layers):
+    """Box 0.1 x 0.1 x 0.4 m of water, n x n x 4n cells, grains of 2 mm on
+    a 3 mm lattice (1024 per layer), falling, 10 DEM steps per CFD step."""
+    sys.path.insert(0, str(Path(os.environ["DEMVOF_PROJECT_DIR"]) / "tests"))
+    import dem
+    top = 0.0015 + 0.003 * layers
+    case = dem.dem_box(
+        work, name, (0.1, 0.1, 0.4), (n, n, 4 * n),
+        "lattice sc 0.003\n"
+        "region pile block 0.0015 0.0985 0.0015 0.0985 0.0015 %g units box\n"
+        "create_atoms 1 region pile\n"
+        "set atom * diameter 0.002 density 2500" % top,
+        ENDTIME=0.02, DELTAT=1e-3, MAXDELTAT=1e-3, WRITEINTERVAL=1,
+        VOIDFRACTION="kernel", DEMDT=1e-4, SKIN=0.0005)
+    run(["blockMesh"], case.path, "blockMesh")
+    return case.path
+
+
+def bench_scaling(args):
+    work = Path(args.work) / "scaling"
+    work.mkdir(parents=True, exist_ok=True)
+    cases = [("mesh x1", 8, 1), ("mesh x8", 16, 1), ("mesh x64", 32, 1),
+             ("grains x10", 8, 10), ("grains x100", 8, 100)]
+    rows = []
+    for label, n, layers in cases:
+        path = scaling_case(work, label.replace(" ", "_"), n, layers)
+        text = run(["demVofFoam"], path, "demVofFoam")
+        steps, cpu = step_times(text)
+        split = coupling_split(text)
+        cells = 4 * n**3
+        grains = int(re.search(r"DEM: LIGGGHTS .*?, (\d+) particles",
+                               text).group(1))
+        row = {"case": label, "cells": cells, "grains": grains,
+               "steps": steps, "seconds_per_step": cpu / steps,
+               "split_seconds_per_step": {k: v / steps
+                                          for k, v in split.items()}}
+        row["fluid_per_cell_step"] = split["fluid"] / steps / cells
+        row["coupling_per_grain_step"] = (
+            (split["mapping"] + split["forces"] + split["exchange"])
+            / steps / grains)
+        row["DEM_per_grain_DEM_step"] = split["DEM"] / steps / 10 / grains
+        rows.append(row)
+        print("  %-11s %7d cells %7d grains: %.4f s/step" % (
+            label, cells, grains, cpu / steps), flush=True)
+    result = {"benchmark": "scaling",
+              "description": "falling grains in a box of water; mesh x8, "
+                             "x64 at 1024 grains; grains x10, x100 on the "
+                             "smallest mesh",
+              "rows": rows, "machine": machine()}
+    md = ["# scaling: cost as the mesh and the grains grow", "",
+          "A box of water 0.1 x 0.1 x 0.4 m, grains of 2 mm falling from a "
+          "3 mm lattice, kernel void fraction, 20 CFD steps of 1 ms with 10 "
+          "DEM steps each. Costs from the solver's timers, serial.", "",
+          "| case | cells | grains | s/step | fluid us/cell-step | "
+          "coupling us/grain-step | DEM us/grain-DEM-step |",
+          "| --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        md.append("| %s | %d | %d | %.4f | %.3f | %.3f | %.3f |" % (
+            r["case"], r["cells"], r["grains"], r["seconds_per_step"],
+            1e6 * r["fluid_per_cell_step"],
+            1e6 * r["coupling_per_grain_step"],
+            1e6 * r["DEM_per_grain_DEM_step"]))
+    md += ["", "Linear growth shows as constant costs per cell-step and per "
+           "grain-step down the columns.", "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "scaling")
+    return True
+
+
+def bench_parallel(args):
+    work = Path(args.work) / "parallel"
+    work.mkdir(parents=True, exist_ok=True)
+    base = watts_case(work, "short")
+    T = args.slideTime * 2
+
+    def run_one(v, rep):
+        # OpenFOAM refuses case paths with spaces
+        case = slide_copy(base, work, v.replace(" ", "_"), T)
+        t0 = time.time()
+        if v == "1 rank":
+            text = run(["demVofFoam"], case, "demVofFoam")
+        else:
+            run(["decomposePar"], case, "decomposePar")
+            t0 = time.time()
+            text = run(["mpirun", "--oversubscribe", "-np", "2", "demVofFoam",
+                        "-parallel"], case, "demVofFoam")
+        wall = time.time() - t0
+        n, cpu = step_times(text)
+        print("  %-7s run %d: %d steps, %.1f s wall, %.4f s/step (rank 0)"
+              % (v, rep + 1, n, wall, cpu / n), flush=True)
+        return {"steps": n, "wall": wall, "seconds_per_step": cpu / n}
+
+    runs = alternate(["1 rank", "2 ranks"], args.repeats, run_one)
+    med = {v: statistics.median(r["wall"] for r in runs[v]) for v in runs}
+    result = {"benchmark": "parallel",
+              "description": "Watts slide, soft grains, %g s: 2 MPI ranks "
+                             "vs 1, wall clock of the whole run" % T,
+              "repeats": args.repeats, "runs": runs, "median_wall": med,
+              "speedup": med["1 rank"] / med["2 ranks"],
+              "machine": machine()}
+    md = ["# parallel: two MPI ranks against one", "",
+          "The Watts slide with soft grains (the short variant), %g s from "
+          "the settled pile; wall-clock seconds of the whole run, %d "
+          "alternating runs each." % (T, args.repeats), "",
+          "| ranks | steps | median wall s | runs |", "| --- | --- | --- | --- |"]
+    for v in ("1 rank", "2 ranks"):
+        md.append("| %s | %d | %.1f | %s |" % (
+            v, runs[v][0]["steps"], med[v],
+            ", ".join("%.1f" % r["wall"] for r in runs[v])))
+    md += ["", "**speed-up on 2 ranks = %.2f**" % result["speedup"], "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "parallel")
+    return True
+
+
+def mppic_case(base, work, endTime):
+    """MPPICInterFoam on the mesh, fields and gauges of the prepared Watts
+    case, one parcel per grain at the settled pile's positions."""
+    import pyvista
+    case = work / "mppic"
+    if case.exists():
+        shutil.rmtree(case)
+    case.mkdir()
+    shutil.copytree(base / "system", case / "system")
+    shutil.copytree(base / "constant", case / "constant")
+    for f in (HERE / "cases" / "mppic").rglob("*"):
+        if f.is_file():
+            dst = case / f.relative_to(HERE / "cases" / "mppic")
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(f, dst)
+    (case / "constant" / "couplingProperties").unlink()
+    (case / "0").mkdir()
+    for name in ("U", "p_rgh", "alpha.water"):
+        shutil.copy(base / "0" / name, case / "0" / name)
+    (case / "system" / "controlDict.variant").write_text(
+        "application MPPICInterFoam; endTime %g; writeInterval 100;\n"
+        "libs (\"libwaveModels.so\" \"libdemVofFoamFunctionObjects.so\");\n"
+        % endTime)
+    # The gauges and the liquid volume read demVofFoam's fields
+    subprocess.run(["foamDictionary", "-entry", "functions", "-remove",
+                    "system/controlDict"], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL)
+    vtks = sorted((base / "settle" / "VTK" / "particles").glob("*.vtk"),
+                  key=lambda p: float(p.stem.split("_")[-1]))
+    points = pyvista.read(str(vtks[-1])).points
+    with open(case / "constant" / "kinematicCloudPositions", "w") as out:
+        out.write("FoamFile { version 2.0; format ascii; class vectorField;"
+                  " object kinematicCloudPositions; }\n%d\n(\n" % len(points))
+        for p in points:
+            out.write("(%.9g %.9g %.9g)\n" % tuple(p))
+        out.write(")\n")
+    return case, len(points)
+
+
+def bench_mppic(args):
+    work = Path(args.work) / "mppic"
+    work.mkdir(parents=True, exist_ok=True)
+    base = watts_case(work, "full")
+    T = args.slideTime
+
+    def run_one(v, rep):
+        if v == "demVofFoam":
+            case = slide_copy(base, work, v, T)
+            text = run(["demVofFoam"], case, "demVofFoam")
+        else:
+            case, n = mppic_case(base, work, T)
+            text = run(["MPPICInterFoam"], case, "MPPICInterFoam")
+            counts = re.findall(r"Current number of parcels\s*=\s*(\d+)",
+                                text)
+            if not counts or int(counts[-1]) != n:
+                raise RuntimeError("MPPICInterFoam carries %s parcels, not %d"
+                                   % (counts[-1] if counts else "no", n))
+        n, cpu = step_times(text)
+        print("  %-14s run %d: %d steps, %.1f s CPU"
+              % (v, rep + 1, n, cpu), flush=True)
+        return {"steps": n, "cpu": cpu}
+
+    runs = alternate(["demVofFoam", "MPPICInterFoam"], args.repeats,
+                     run_one)
+    med = {v: statistics.median(r["cpu"] for r in runs[v]) for v in runs}
+    result = {"benchmark": "mppic",
+              "description": "Watts slide, %g s from the settled pile: "
+                             "demVofFoam with LIGGGHTS (full-stiffness "
+                             "grains, DEM step 5e-7 s) vs MPPICInterFoam, "
+                             "one parcel per grain, CPU seconds to the same "
+                             "simulated time" % T,
+              "repeats": args.repeats, "runs": runs, "median_cpu": med,
+              "ratio_demVofFoam_MPPIC": med["demVofFoam"]
+              / med["MPPICInterFoam"],
+              "machine": machine()}
+    md = ["# mppic: demVofFoam + LIGGGHTS against MPPICInterFoam", "",
+          "The Watts slide, %g s from the settled pile, %d alternating runs "
+          "each; CPU seconds from the first time step to the last. "
+          "MPPICInterFoam carries one parcel per grain (202) with "
+          "Ergun / Wen-Yu drag and the implicit packing model in place of "
+          "contacts, on the Cartesian mesh with the fully solid cells "
+          "removed." % (T, args.repeats), "",
+          "| solver | steps | median CPU s | runs |",
+          "| --- | --- | --- | --- |"]
+    for v in ("demVofFoam", "MPPICInterFoam"):
+        md.append("| %s | %d | %.1f | %s |" % (
+            v, runs[v][0]["steps"], med[v],
+            ", ".join("%.1f" % r["cpu"] for r in runs[v])))
+    md += ["", "**demVofFoam / MPPICInterFoam = %.2f** (time to the same "
+           "simulated time)" % result["ratio_demVofFoam_MPPIC"], "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "mppic")
+    return True
+
+
 def write(result, md, name):
     RESULTS.mkdir(exist_ok=True)
     (RESULTS / (name + ".json")).write_text(json.dumps(result, indent=2)
@@ -165,15 +517,24 @@ def write(result, md, name):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("benchmark", choices=["fluid"])
+    parser.add_argument("benchmark", choices=["all", "fluid", "coupling",
+                                              "scaling", "parallel", "mppic"])
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--refine", type=int, default=2)
     parser.add_argument("--endTime", type=float, default=0.3)
+    parser.add_argument("--slideTime", type=float, default=0.15)
     parser.add_argument("--work", default="/tmp/demVofFoam-bench")
     args = parser.parse_args()
     if not os.environ.get("FOAM_USER_APPBIN"):
         sys.exit("bench/run.py: source etc/bashrc first")
-    ok = {"fluid": bench_fluid}[args.benchmark](args)
+    benches = {"fluid": bench_fluid, "coupling": bench_coupling,
+               "scaling": bench_scaling, "parallel": bench_parallel,
+               "mppic": bench_mppic}
+    names = list(benches) if args.benchmark == "all" else [args.benchmark]
+    ok = True
+    for name in names:
+        print("== %s" % name, flush=True)
+        ok = benches[name](args) and ok
     sys.exit(0 if ok else 1)
 
 
