@@ -232,11 +232,15 @@ def alternate(variants, repeats, run_one):
     return out
 
 
-def bench_coupling(args):
-    work = Path(args.work) / "coupling"
+def watts_bench(args, name, variant):
+    """(work folder, prepared Watts case, slide time) of a benchmark."""
+    work = Path(args.work) / name
     work.mkdir(parents=True, exist_ok=True)
-    base = watts_case(work, "full")
-    T = args.slideTime
+    return work, watts_case(work, variant), args.slideTime
+
+
+def bench_coupling(args):
+    work, base, T = watts_bench(args, "coupling", "full")
 
     def run_one(v, rep):
         case = slide_copy(base, work, v, T, particles=(v == "coupled"))
@@ -366,10 +370,8 @@ def bench_scaling(args):
 
 
 def bench_parallel(args):
-    work = Path(args.work) / "parallel"
-    work.mkdir(parents=True, exist_ok=True)
-    base = watts_case(work, "short")
-    T = args.slideTime * 2
+    work, base, T = watts_bench(args, "parallel", "short")
+    T *= 2
 
     def run_one(v, rep):
         # OpenFOAM refuses case paths with spaces
@@ -452,10 +454,7 @@ def mppic_case(base, work, endTime):
 
 
 def bench_mppic(args):
-    work = Path(args.work) / "mppic"
-    work.mkdir(parents=True, exist_ok=True)
-    base = watts_case(work, "full")
-    T = args.slideTime
+    work, base, T = watts_bench(args, "mppic", "full")
 
     def run_one(v, rep):
         if v == "demVofFoam":
