@@ -1,0 +1,66 @@
+"""Long runs (slow): the full Watts case, full-stiffness grains, 4 s on two
+MPI ranks, runs to its end without memory growth and conserves liquid.
+
+About 6 minutes on two cores; ``bin/test -m slow`` runs it."""
+
+import os
+import re
+
+import numpy as np
+import pytest
+
+import demvofplot
+import foam
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def wattsFull(workdir):
+    src = (os.environ["DEMVOF_PROJECT_DIR"]
+           + "/tutorials/landslide/watts1997")
+    case = foam.Case.copy(src, workdir / "wattsFull")
+    case.run("./Allrun", "-prepare", log="Allrun")
+    case.run("decomposePar", "-force")
+    case.run("demVofFoam", np=2)
+    return case
+
+
+def memory(case):
+    """(time, resident MB, peak resident MB) of each report in the log."""
+    rows = re.findall(r"Memory at t = (\S+): resident (\d+) MB, peak "
+                      r"resident (\d+) MB", case.log("demVofFoam"))
+    return np.array([[float(a), float(b), float(c)] for a, b, c in rows])
+
+
+def test_runs_to_the_end(wattsFull):
+    """The last step ends at the end time, 4 s, within the 0.3 ms by which
+    the adjustable steps' times are offset from round numbers."""
+    text = wattsFull.log("demVofFoam")
+    times = [float(x) for x in re.findall(r"^Time = (\S+)$", text, re.M)]
+    assert times[-1] == pytest.approx(4, abs=1e-3)
+    assert "\nEnd" in text
+
+
+def test_memory_does_not_grow(wattsFull):
+    """Peak resident memory (the largest of the ranks) at the end is within
+    2 % of the peak at the first write: start-up allocations aside,
+    nothing grows with steps, writes or DEM restarts."""
+    m = memory(wattsFull)
+    assert len(m) > 30 and m[-1, 0] > 3.9
+    first_write = m[1]
+    assert m[-1, 2] <= 1.02 * first_write[2]
+    assert np.max(m[1:, 1]) <= 1.02 * first_write[1]
+
+
+def test_liquid_budget(wattsFull):
+    """Liquid volume plus what left offshore is constant to 1e-6 over the
+    4 s, in parallel."""
+    t, v = demvofplot.liquid_volume(wattsFull.path)
+    q = demvofplot.read_series(wattsFull.path, "liquidOutflow",
+                               "surfaceFieldValue.dat")
+    dt = np.diff(np.concatenate([[0.0], t]))
+    budget = v + np.cumsum(q[:, 1] * dt)
+    V0 = v[0] + q[0, 1] * dt[0]
+    assert t[-1] == pytest.approx(4, abs=0.01)
+    assert np.max(np.abs(budget / V0 - 1)) < 1e-6
