@@ -55,17 +55,11 @@ Foam::tmp<Foam::volVectorField> Foam::demVof::reconstruct
 
     vectorField& result = tresult.ref().primitiveFieldRef();
 
+    // Three distinct arrays: the product of one tensor and one vector
+    // builds its result before it is stored
     forAll(result, celli)
     {
-        const tensor& t = invNS[celli];
-        const vector& f = nF[celli];
-
-        result[celli] = vector
-        (
-            t.xx()*f.x() + t.xy()*f.y() + t.xz()*f.z(),
-            t.yx()*f.x() + t.yy()*f.y() + t.yz()*f.z(),
-            t.zx()*f.x() + t.zy()*f.y() + t.zz()*f.z()
-        );
+        result[celli] = invNS[celli] & nF[celli];
     }
 
     tresult.ref().correctBoundaryConditions();
