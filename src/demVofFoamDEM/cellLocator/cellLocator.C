@@ -75,10 +75,14 @@ Foam::cellLocator::cellLocator(const polyMesh& mesh)
     }
 
     // pointInCell, for cells that are not boxes, uses the tet base points,
-    // which OpenFOAM computes on first use with a parallel exchange: compute
-    // them here, on every rank, so that a rank locating particles never
-    // waits for ranks that locate none (body-fitted meshes deadlocked)
-    (void)mesh.tetBasePtIs();
+    // which OpenFOAM computes on first use with a parallel exchange: if any
+    // rank has such a cell, compute them here, on every rank, so that a rank
+    // locating particles never waits for ranks that locate none (body-fitted
+    // meshes deadlocked).  All-box (Cartesian) meshes never need them.
+    if (returnReduce(isBox_.found(false), orOp<bool>()))
+    {
+        (void)mesh.tetBasePtIs();
+    }
 
     if (mesh.nCells() == 0)
     {

@@ -211,12 +211,9 @@ Foam::scalar Foam::functionObjects::surfaceElevation::liquidChord
     scalar lo = cellRange_[gaugei][i][0];
     scalar hi = cellRange_[gaugei][i][1];
 
-    const scalar volume =
-        convexPolyhedron::cellVolumeInside
-        (
-            mesh_, celli, List<convexPolyhedron::halfSpace>()
-        );
-    const scalar target = a*volume;
+    // convexPolyhedron cuts the cell into OpenFOAM's own tetrahedra: the
+    // whole cell's volume is exactly mesh.V()
+    const scalar target = a*mesh_.V()[celli];
 
     // Bisection to 1e-7 of the cell's height (24 halvings)
     List<convexPolyhedron::halfSpace> below(1);
