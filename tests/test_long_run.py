@@ -56,11 +56,7 @@ def test_memory_does_not_grow(wattsFull):
 def test_liquid_budget(wattsFull):
     """Liquid volume plus what left offshore is constant to 1e-6 over the
     4 s, in parallel."""
-    t, v = demvofplot.liquid_volume(wattsFull.path)
-    q = demvofplot.read_series(wattsFull.path, "liquidOutflow",
-                               "surfaceFieldValue.dat")
-    dt = np.diff(np.concatenate([[0.0], t]))
-    budget = v + np.cumsum(q[:, 1] * dt)
-    V0 = v[0] + q[0, 1] * dt[0]
+    t, tq, drift = demvofplot.liquid_budget(wattsFull.path)
+    assert np.allclose(tq, t)
     assert t[-1] == pytest.approx(4, abs=0.01)
-    assert np.max(np.abs(budget / V0 - 1)) < 1e-6
+    assert np.max(np.abs(drift)) < 1e-6

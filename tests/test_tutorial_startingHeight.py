@@ -35,14 +35,9 @@ def test_liquid_volume(runs, start):
 def test_liquid_budget(runs, start):
     """The volume plus the liquid that left through the radiation boundary
     is constant to 1e-6 relative (round-off and the 8-digit output)."""
-    t, v = demvofplot.liquid_volume(runs[start])
-    q = demvofplot.read_series(runs[start], "liquidOutflow",
-                               "surfaceFieldValue.dat")
-    assert np.allclose(q[:, 0], t)
-    dt = np.diff(np.concatenate([[0.0], t]))
-    budget = v + np.cumsum(q[:, 1] * dt)
-    V0 = v[0] + q[0, 1] * dt[0]
-    assert np.max(np.abs(budget / V0 - 1)) < 1e-6
+    t, tq, drift = demvofplot.liquid_budget(runs[start])
+    assert np.allclose(tq, t)
+    assert np.max(np.abs(drift)) < 1e-6
 
 
 def test_min_faces_stable_for_start_above_water(runs):

@@ -29,14 +29,9 @@ def test_liquid_budget(watts):
     plus the time integral of the liquid outflow is constant to 1e-6
     relative (the solver conserves liquid to round-off; the remainder is
     the 8-digit output)."""
-    t, v = demvofplot.liquid_volume(watts.path)
-    q = demvofplot.read_series(watts.path, "liquidOutflow",
-                               "surfaceFieldValue.dat")
-    assert np.allclose(q[:, 0], t)
-    dt = np.diff(np.concatenate([[0.0], t]))
-    budget = v + np.cumsum(q[:, 1] * dt)
-    V0 = v[0] + q[0, 1] * dt[0]
-    assert np.max(np.abs(budget / V0 - 1)) < 1e-6
+    t, tq, drift = demvofplot.liquid_budget(watts.path)
+    assert np.allclose(tq, t)
+    assert np.max(np.abs(drift)) < 1e-6
 
 
 def test_near_gauge_falls_then_rises(watts):

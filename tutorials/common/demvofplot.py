@@ -53,6 +53,19 @@ def liquid_volume(case, name="liquidVolume"):
     return data[:, 0], data[:, 1]
 
 
+def liquid_budget(case, name="liquidVolume", outflow="liquidOutflow"):
+    """(time, outflow times, drift) of the liquid budget: the volume plus
+    the time integral of the outflow through the radiation boundary,
+    relative to its start value, minus 1.  The integral uses the volume's
+    time steps: the outflow must be written at the same times."""
+    t, v = liquid_volume(case, name)
+    q = read_series(case, outflow, "surfaceFieldValue.dat")
+    dt = np.diff(np.concatenate([[0.0], t]))
+    budget = v + np.cumsum(q[:, 1] * dt)
+    V0 = v[0] + q[0, 1] * dt[0]
+    return t, q[:, 0], budget / V0 - 1
+
+
 def plot_elevation(case, labels, out, name="gauges", title=None,
                    reference=None):
     """Elevation at each gauge, one panel per gauge.
