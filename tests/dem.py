@@ -34,6 +34,18 @@ def dem_box(workdir, name, L, N, particles, template="demBox", **params):
     return case
 
 
+def restart_box(workdir, name, L, N, particles, **params):
+    """Like dem_box, with the demRestart template: LIGGGHTS alone writes the
+    grains to DEM/first.restart, and the coupled input reads ${restart}
+    (that file on the first run, the start time's restart after it)."""
+    params.setdefault("WRITEFORMAT", "binary")
+    case = dem_box(workdir, name, L, N, particles, template="demRestart",
+                   **params)
+    case.run("liggghts", "-in", "DEM/in.create", "-log", "DEM/log.create",
+             "-screen", "none", log="liggghts_create")
+    return case
+
+
 def read_particles(path):
     """Legacy VTK written by demVofFoam: dict of arrays (points, id,
     diameter, density, velocity, fluidForce)."""

@@ -154,7 +154,7 @@ def test_purgeWrite_removes_DEM_restart(slideBase, workdir):
     case.run("demVofFoam")
     times = [t for t in case.times() if t != "0"]
     assert len(times) == 1 and float(times[0]) == pytest.approx(0.06, abs=1e-3)
-    assert (case.path / times[0] / "DEM" / "liggghts.restart").is_file()
+    assert (case.path / times[0] / "uniform" / "DEM" / "liggghts.restart").is_file()
 
 
 # ------------------------------------------------------- parallel restart
@@ -174,7 +174,7 @@ def test_parallel_restart_identical(parallel, workdir):
     the end are the same bits (the LIGGGHTS restart is in processor0)."""
     proc0 = foam.Case(parallel.path / "processor0")
     first = proc0.times()[1]
-    assert (proc0.path / first / "DEM" / "liggghts.restart").is_file()
+    assert (proc0.path / first / "uniform" / "DEM" / "liggghts.restart").is_file()
     case = clone(parallel, workdir, "parallelRestarted", first)
     case.run("demVofFoam", np=2)
     last = proc0.times()[-1]
@@ -198,7 +198,7 @@ def test_reconstructed_restart_continues_in_serial(parallel, workdir):
         "endTime %g; writeInterval 1;\n" % (float(first) + 0.05))
     case.run("demVofFoam")
     log = case.log("demVofFoam")
-    assert re.search(r"DEM: restarting LIGGGHTS from \S*processor0/%s/DEM"
+    assert re.search(r"DEM: restarting LIGGGHTS from \S*reliability_reconstructed/%s/uniform/DEM"
                      % re.escape(first), log)
     assert re.search(r"DEM coupling: 202 particles", log)
     tp, ep = demvofplot.elevation(parallel.path)
@@ -266,7 +266,7 @@ def test_signal_writes_complete_state(slideBase, workdir, sig):
     t = case.latest_time()
     assert 0.05 < float(t) < 1.0
     check_complete(case.path, t)
-    assert (case.path / t / "DEM" / "liggghts.restart").stat().st_size > 0
+    assert (case.path / t / "uniform" / "DEM" / "liggghts.restart").stat().st_size > 0
     ts, parts = final_particles(case)
     assert ts == pytest.approx(float(t), abs=1e-9) and parts["id"].size == 202
 
@@ -288,7 +288,7 @@ def test_signal_parallel(slideBase, workdir):
     assert t0 == t1 and float(t0) > 0.05
     for p in ("processor0", "processor1"):
         check_complete(case.path / p, t0)
-    assert (case.path / "processor0" / t0 / "DEM" / "liggghts.restart").is_file()
+    assert (case.path / "processor0" / t0 / "uniform" / "DEM" / "liggghts.restart").is_file()
 
 
 # ------------------------------------------------------ faults in a run

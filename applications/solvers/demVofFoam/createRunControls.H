@@ -18,3 +18,7 @@ const scalar liquidVolume0 =
     gSum(eps.primitiveField()*alpha1.primitiveField()*mesh.V().field());
 
 demVofSetFpeMessage(runTime.timeName(), lastWrite);
+
+// deltaT of controlDict as last read: an edit during a run with a fixed
+// time step takes effect at the next step (readRunControls.H)
+scalar dictDeltaT(runTime.controlDict().get<scalar>("deltaT"));

@@ -54,6 +54,7 @@ Description
 #include "voidFractionLevels.H"
 #include "IFstream.H"
 #include "stopSignals.H"
+#include "demVofTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -66,11 +67,18 @@ int main(int argc, char *argv[])
         " and DEM particles (LIGGGHTS) that exchange momentum with the fluid."
     );
 
+    argList::addBoolOption
+    (
+        "acceptUnmarkedTime",
+        "Accept a start time without demVofFoam's completion record"
+        " (written complete by another solver)"
+    );
+
     #include "postProcess.H"
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
-    #include "createTime.H"
+    #include "createDemVofTime.H"
     #include "createMesh.H"
     #include "createPimpleControl.H"
     #include "createTimeControls.H"

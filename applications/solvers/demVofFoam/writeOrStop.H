@@ -1,18 +1,30 @@
 // Write (at write times), or write now and stop after a stop signal; the
-// decision is the same on every rank
-if (returnReduce(label(demVofStopSignal), maxOp<label>()))
+// decision is the same on every rank.  A time is written complete or left
+// recognisably incomplete: its old completion record goes first, the new
+// one last, after every file was written and checked (demVofTime)
 {
-    Info<< nl << "Signal received: writing time " << runTime.timeName()
-        << " and stopping" << nl << endl;
-    runTime.writeAndEnd();
-}
-else
-{
-    runTime.write();
-}
+    const bool stop =
+        returnReduce(label(demVofStopSignal), maxOp<label>());
 
-if (runTime.writeTime())
-{
-    lastWrite = runTime.timeName();
-    #include "reportMemory.H"
+    if (stop || runTime.writeTime())
+    {
+        runTime.beginWrite();
+
+        bool ok = false;
+        if (stop)
+        {
+            Info<< nl << "Signal received: writing time " << runTime.timeName()
+                << " and stopping" << nl << endl;
+            ok = runTime.writeAndEnd();
+        }
+        else
+        {
+            ok = runTime.write();
+        }
+
+        runTime.endWrite(ok, solids.writeRecord());
+
+        lastWrite = runTime.timeName();
+        #include "reportMemory.H"
+    }
 }

@@ -23,6 +23,9 @@ License
 #include "coupledPolyPatch.H"
 #include "HashSet.H"
 #include "addToRunTimeSelectionTable.H"
+#include "IFstream.H"
+#include "SHA1.H"
+#include <fstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -82,8 +85,7 @@ public:
         const bool
     ) const
     {
-        dem_.writeState();
-        return true;
+        return dem_.writeState();
     }
 };
 
@@ -159,7 +161,7 @@ void Foam::particleCouplings::DEM::checkSetup() const
     {
         FatalErrorInFunction
             << "The DEM input " << where << " must define"
-            << " 'fix ID all couple/cfd couple_every 1 mpi' and"
+            << " 'fix ID all couple/cfd couple_every 0 mpi' and"
             << " 'fix ID2 all couple/cfd/force' (found couple/cfd: "
             << dem_->hasCoupling() << ", couple/cfd/force: "
             << dem_->hasFluidForce() << ")" << exit(FatalError);
@@ -175,6 +177,30 @@ void Foam::particleCouplings::DEM::checkSetup() const
     const scalar dtDEM = dem_->timeStep();
     const bool adjust =
         runTime.controlDict().lookupOrDefault("adjustTimeStep", false);
+
+    const scalar maxDeltaT =
+        runTime.controlDict().lookupOrDefault<scalar>("maxDeltaT", GREAT);
+    if (adjust && maxDeltaT < dtDEM*(1 - 1e-9))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "maxDeltaT = " << maxDeltaT << " in "
+            << runTime.controlDict().name() << " is less than the DEM time"
+            << " step " << dtDEM << " (timestep in " << where << "): a"
+            << " CFD step holds a whole number >= 1 of DEM steps." << nl
+            << "    Set maxDeltaT >= " << dtDEM << " or reduce the DEM"
+            << " timestep" << exit(FatalIOError);
+    }
+
+    const scalar span = runTime.endTime().value() - runTime.value();
+    if (span > 0 && span < 0.5*dtDEM)
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "endTime = " << runTime.endTime().value() << " in "
+            << runTime.controlDict().name() << " is less than half a DEM"
+            << " time step (" << dtDEM << " s, " << where << ") after the"
+            << " start time " << runTime.timeName() << ": nothing would be"
+            << " computed" << exit(FatalIOError);
+    }
 
     if (!adjust)
     {
@@ -378,6 +404,7 @@ void Foam::particleCouplings::DEM::readParticles()
 
     V_ = (constant::mathematical::pi/6.0)*pow3(d_);
     nGlobal_ = returnReduce(tag_.size(), sumOp<label>());
+    maxTag_ = returnReduce(tag_.size() ? max(tag_) : label(-1), maxOp<label>());
 }
 
 
@@ -555,9 +582,13 @@ void Foam::particleCouplings::DEM::locate()
             << " model '" << voidFraction_->type() << "' (diameter up to "
             << worstRatio << " cell lengths; it allows " << maxRatio
             << ")." << nl
-            << "    Use 'type kernel;' in the voidFraction dictionary of "
-            << couplingDict_.name() << " (up to "
-            << "4 cell lengths), or a coarser mesh" << exit(FatalError);
+            << (
+                   voidFraction_->type() == "kernel"
+                 ? "    Use a coarser mesh or smaller grains"
+                 : "    Use 'type kernel;' in the voidFraction dictionary of "
+                 + couplingDict_.name() + " (up to 4 cell lengths), or a"
+                   " coarser mesh"
+               ).c_str() << exit(FatalError);
     }
 
     // Totals of every particle over the ranks; its weights renormalised.
@@ -636,24 +667,16 @@ void Foam::particleCouplings::DEM::removeLost()
     Pstream::gatherList(allLost);
     Pstream::scatterList(allLost);
 
-    string ids;
-    label n = 0;
-    for (const labelList& l : allLost)
-    {
-        for (const label t : l)
-        {
-            ids += " " + Foam::name(t);
-            ++n;
-        }
-    }
+    const labelList ids
+    (
+        ListListOps::combine<labelList>(allLost, accessOp<labelList>())
+    );
+    const label n = ids.size();
     if (!n)
     {
         return;
     }
-
-    dem_->command("group demVofLost id" + ids);
-    dem_->command("delete_atoms group demVofLost compress no");
-    dem_->command("group demVofLost delete");
+    dem_->deleteParticles(ids);
 
     nRemoved_ += n;
     Info<< "DEM: removed " << n << " particles that left the fluid mesh ("
@@ -672,26 +695,125 @@ void Foam::particleCouplings::DEM::pushFluidForce(const vectorField& F)
 }
 
 
-void Foam::particleCouplings::DEM::writeState()
+bool Foam::particleCouplings::DEM::writeState()
 {
     writeParticles();
     writeRestart();
+    return true;
+}
+
+
+Foam::fileName Foam::particleCouplings::DEM::caseRoot() const
+{
+    // A serial case directory may be named processor..., which OpenFOAM
+    // would take for a part of a parallel case
+    const Time& runTime = mesh_.time();
+    return Pstream::parRun() ? runTime.globalPath() : runTime.path();
+}
+
+
+Foam::word Foam::particleCouplings::DEM::fileDigest(const fileName& file)
+{
+    std::ifstream is(file.c_str(), std::ios::binary);
+    SHA1 sha;
+    std::vector<char> buf(1 << 16);
+    while (is.good())
+    {
+        is.read(buf.data(), buf.size());
+        sha.append(buf.data(), is.gcount());
+    }
+    return word(sha.digest().str());
+}
+
+
+Foam::word Foam::particleCouplings::DEM::grainsDigest() const
+{
+    // LIGGGHTS' grains as it holds them now (all ranks), in tag order:
+    // tags, positions and velocities, bit for bit
+    labelList tag;
+    pointField x;
+    vectorField U;
+    scalarField d;
+    scalarField rho;
+    dem_->localParticles(tag, x, U, d, rho);
+
+    List<labelList> allTag(Pstream::nProcs());
+    List<pointField> allX(Pstream::nProcs());
+    List<vectorField> allU(Pstream::nProcs());
+    allTag[Pstream::myProcNo()] = tag;
+    allX[Pstream::myProcNo()] = x;
+    allU[Pstream::myProcNo()] = U;
+    Pstream::gatherList(allTag);
+    Pstream::gatherList(allX);
+    Pstream::gatherList(allU);
+
+    word digest;
+    if (Pstream::master())
+    {
+        tag = ListListOps::combine<labelList>(allTag, accessOp<labelList>());
+        x = ListListOps::combine<pointField>(allX, accessOp<pointField>());
+        U = ListListOps::combine<vectorField>(allU, accessOp<vectorField>());
+        labelList order;
+        sortedOrder(tag, order);
+        SHA1 sha;
+        for (const label i : order)
+        {
+            sha.append(reinterpret_cast<const char*>(&tag[i]), sizeof(label));
+            sha.append(reinterpret_cast<const char*>(x[i].cdata()), 3*8);
+            sha.append(reinterpret_cast<const char*>(U[i].cdata()), 3*8);
+        }
+        digest = sha.digest().str();
+    }
+    Pstream::scatter(digest);
+    return digest;
 }
 
 
 void Foam::particleCouplings::DEM::writeRestart()
 {
-    // With the time directory (of the master in parallel), so that
-    // purgeWrite removes it with the fields
+    // In the time directory's uniform/ (of the master in parallel), so
+    // that purgeWrite removes it with the fields and reconstructPar and
+    // decomposePar carry it with the time
     const Time& runTime = mesh_.time();
-    const fileName dir(runTime.path()/runTime.timeName()/"DEM");
+    const fileName dir(runTime.timePath()/"uniform"/"DEM");
+    fileName file(dir/"liggghts.restart");
     if (Pstream::master())
     {
         mkDir(dir);
+        if (exists(file, false, false))
+        {
+            rm(file);
+        }
     }
-    fileName file(dir/"liggghts.restart");
     Pstream::scatter(file);
-    dem_->writeRestart(file);
+
+    if (!dem_->writeRestart(file))
+    {
+        FatalErrorInFunction
+            << "LIGGGHTS could not write its restart " << file
+            << " completely (a full disk, a quota?)." << nl
+            << "    Time " << runTime.timeName() << " is left incomplete;"
+            << " the last complete time is as it was" << exit(FatalError);
+    }
+
+    record_.clear();
+    record_.add("type", word("DEM"));
+    record_.add("restart", fileName("uniform/DEM/liggghts.restart"));
+    if (Pstream::master())
+    {
+        record_.add("bytes", label(Foam::fileSize(file)));
+        record_.add("sha1", string(fileDigest(file)));
+    }
+    record_.add("nParticles", dem_->nGlobal());
+    record_.add("step", string(std::to_string(dem_->step())));
+    record_.add("grains", string(grainsDigest()));
+    Pstream::scatter(record_);
+}
+
+
+Foam::dictionary Foam::particleCouplings::DEM::writeRecord() const
+{
+    return record_;
 }
 
 
@@ -752,9 +874,16 @@ void Foam::particleCouplings::DEM::writeParticles() const
     );
 
     const Time& runTime = mesh_.time();
-    const fileName dir(runTime.globalPath()/"VTK"/"particles");
-    mkDir(dir);
+    const fileName dir(caseRoot()/"VTK"/"particles");
     const word file("particles_" + runTime.timeName() + ".vtk");
+    if (!mkDir(dir) || !isDir(dir))
+    {
+        FatalErrorInFunction
+            << "Cannot create the directory " << dir << " for the grains"
+            << " (is it a file, or the case not writable?)." << nl
+            << "    Time " << runTime.timeName() << " is left incomplete;"
+            << " the last complete time is as it was" << exit(FatalError);
+    }
 
     {
         OFstream os(dir/file);
@@ -807,6 +936,16 @@ void Foam::particleCouplings::DEM::writeParticles() const
         {
             os  << v.x() << ' ' << v.y() << ' ' << v.z() << nl;
         }
+        os.flush();
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write the grains to " << dir/file
+                << " (a full disk, or not writable?)." << nl
+                << "    Time " << runTime.timeName() << " is left"
+                << " incomplete; the last complete time is as it was"
+                << exit(FatalError);
+        }
     }
 
     // ParaView's time series of every particle file written so far
@@ -829,7 +968,8 @@ void Foam::particleCouplings::DEM::writeParticles() const
     labelList order;
     sortedOrder(times, order);
 
-    OFstream series(runTime.globalPath()/"VTK"/"particles.vtk.series");
+    const fileName seriesFile(caseRoot()/"VTK"/"particles.vtk.series");
+    OFstream series(seriesFile + ".tmp");
     series
         << "{" << nl << "  \"file-series-version\" : \"1.0\"," << nl
         << "  \"files\" : [" << nl;
@@ -841,6 +981,13 @@ void Foam::particleCouplings::DEM::writeParticles() const
             << (k + 1 < order.size() ? "," : "") << nl;
     }
     series << "  ]" << nl << "}" << nl;
+    series.flush();
+    if (!series.good() || !mv(seriesFile + ".tmp", seriesFile))
+    {
+        FatalErrorInFunction
+            << "Cannot write " << seriesFile << " (a full disk, or not"
+            << " writable?)" << exit(FatalError);
+    }
 }
 
 
@@ -882,7 +1029,9 @@ Foam::particleCouplings::DEM::DEM
     timeFluid_(0),
     exchangeTime_(0),
     fluidTimer_(),
-    writer_()
+    writer_(),
+    record_(),
+    maxTag_(-1)
 {
     if (!couplingDict.isDict("DEM"))
     {
@@ -922,7 +1071,7 @@ Foam::particleCouplings::DEM::DEM
 
     const fileName inputPath
     (
-        input_.isAbsolute() ? input_ : mesh.time().globalPath()/input_
+        input_.isAbsolute() ? input_ : caseRoot()/input_
     );
     if (!isFile(inputPath))
     {
@@ -935,11 +1084,11 @@ Foam::particleCouplings::DEM::DEM
     // Models
     voidFraction_ = voidFractionModel::New
     (
-        couplingDict.subOrEmptyDict("voidFraction")
+        demVof::modelDict(couplingDict, "voidFraction")
     );
-    drag_ = dragModel::New(couplingDict.subOrEmptyDict("drag"));
+    drag_ = dragModel::New(demVof::modelDict(couplingDict, "drag"));
 
-    const dictionary forcesDict(couplingDict.subOrEmptyDict("forces"));
+    const dictionary forcesDict(demVof::modelDict(couplingDict, "forces"));
     bool hasPressureGradient = false;
     for (const entry& e : forcesDict)
     {
@@ -969,47 +1118,33 @@ Foam::particleCouplings::DEM::DEM
     Pstream::gatherList(procBb_);
     Pstream::scatterList(procBb_);
 
-    // LIGGGHTS, with the case's DEM input; from a time that holds a
-    // LIGGGHTS restart, its path is the index variable "restart"
-    // (written by the master: processor0/<time>/DEM in a parallel run,
-    // <time>/DEM in a serial one; either is found by either)
+    // LIGGGHTS, with the case's DEM input; from a written time, its
+    // LIGGGHTS restart (checked against the time's completion record) is
+    // the index variable "restart" of the input
+    const fileName restart(findRestart());
     List<Pair<string>> variables;
+    if (!restart.empty())
     {
-        const Time& runTime = mesh.time();
-        const fileName rel(runTime.timeName()/"DEM"/"liggghts.restart");
-        fileName restart;
-        if (Pstream::master())
-        {
-            for
-            (
-                const fileName& f
-              : {
-                    runTime.path()/rel,
-                    runTime.globalPath()/rel,
-                    runTime.globalPath()/"processor0"/rel
-                }
-            )
-            {
-                if (isFile(f))
-                {
-                    restart = f;
-                    break;
-                }
-            }
-        }
-        Pstream::scatter(restart);
-        if (!restart.empty())
-        {
-            Info<< "DEM: restarting LIGGGHTS from " << restart << endl;
-            variables.append(Pair<string>("restart", restart));
-            restarted_ = true;
-        }
+        Info<< "DEM: restarting LIGGGHTS from " << restart << endl;
+        variables.append(Pair<string>("restart", restart));
+        restarted_ = true;
     }
-    dem_.reset
-    (
-        new liggghtsWrapper(mesh.time().globalPath()/logFile_, variables)
-    );
+    dem_.reset(new liggghtsWrapper(caseRoot()/logFile_, variables));
     dem_->runFile(inputPath);
+
+    const label every = dem_->quietCoupling();
+    if (every)
+    {
+        Info<< "DEM: fix couple/cfd couple_every " << every << " in "
+            << input_ << " would print a line every " << every << " DEM"
+            << " step(s); set to 0 (demVofFoam drives the coupling; write"
+            << " couple_every 0)" << endl;
+    }
+
+    if (restarted_)
+    {
+        checkRestarted(restart);
+    }
 
     checkSetup();
 
@@ -1024,6 +1159,143 @@ Foam::particleCouplings::DEM::DEM
 }
 
 
+Foam::fileName Foam::particleCouplings::DEM::findRestart()
+{
+    const Time& runTime = mesh_.time();
+    const fileName timeDir(runTime.timePath());
+
+    if (!isFile(timeDir/"uniform"/"time"))
+    {
+        // An initial state: LIGGGHTS starts from its input as it is
+        return fileName::null;
+    }
+
+    const fileName recordFile(timeDir/"uniform"/"demVofFoam");
+    if (!isFile(recordFile))
+    {
+        FatalErrorInFunction
+            << "The start time " << runTime.timeName() << " has no"
+            << " completion record " << recordFile << ": there is no"
+            << " record of the grains written with it, so they cannot be"
+            << " continued. Start from a complete time written by"
+            << " demVofFoam" << exit(FatalError);
+    }
+    IFstream is(recordFile);
+    const dictionary record(is);
+    if (!record.isDict("particles"))
+    {
+        Info<< "DEM: the start time " << runTime.timeName() << " was"
+            << " written without grains; LIGGGHTS starts from its input"
+            << endl;
+        return fileName::null;
+    }
+    const dictionary& rec = record.subDict("particles");
+
+    // The restart file, as written (the master reads it)
+    const fileName file(timeDir/rec.get<fileName>("restart"));
+    if (Pstream::master())
+    {
+        string problem;
+        if (!isFile(file))
+        {
+            problem = "it is missing";
+        }
+        else if (label(Foam::fileSize(file)) != rec.get<label>("bytes"))
+        {
+            problem =
+                "it has " + Foam::name(label(Foam::fileSize(file)))
+              + " bytes, " + Foam::name(rec.get<label>("bytes"))
+              + " were written";
+        }
+        else if (fileDigest(file) != rec.get<string>("sha1"))
+        {
+            problem = "its contents differ from what was written";
+        }
+        if (!problem.empty())
+        {
+            FatalErrorInFunction
+                << "LIGGGHTS' restart " << file << " of the start time "
+                << runTime.timeName() << " is damaged: " << problem.c_str()
+                << " (completion record " << recordFile << ")." << nl
+                << "    The grains cannot be continued from it; start from"
+                << " another complete time" << exit(FatalError);
+        }
+    }
+    record_ = rec;
+    return file;
+}
+
+
+void Foam::particleCouplings::DEM::checkRestarted
+(
+    const fileName& restart
+) const
+{
+    // The DEM input must have read ${restart} and left the grains as
+    // they were written
+    const string step(std::to_string(dem_->step()));
+    const label n = dem_->nGlobal();
+    const word grains(grainsDigest());
+
+    if
+    (
+        step != record_.get<string>("step")
+     || n != record_.get<label>("nParticles")
+     || grains != record_.get<string>("grains")
+    )
+    {
+        FatalErrorInFunction
+            << "After the DEM input " << input_ << " LIGGGHTS holds " << n
+            << " grains at DEM step " << step.c_str() << "; the restart "
+            << restart << " holds " << record_.get<label>("nParticles")
+            << " at step " << record_.get<string>("step").c_str()
+            << (grains == record_.get<string>("grains") ? "" : ", and the grains"
+                " differ") << "." << nl
+            << "    The input must continue from it: 'read_restart"
+            << " ${restart}' (with 'variable restart index <first-run"
+            << " file>' for the first run), and change no grain before the"
+            << " first run" << exit(FatalError);
+    }
+}
+
+
+void Foam::particleCouplings::DEM::countVanished()
+{
+    // Grains that LIGGGHTS deleted itself (they left its simulation box):
+    // those of the last coupling that are gone, new grains (larger tags,
+    // from an insertion) apart
+    label nNow = dem_->nLocal();
+    label nNew = 0;
+    {
+        labelList tag;
+        pointField x;
+        vectorField U;
+        scalarField d;
+        scalarField rho;
+        dem_->localParticles(tag, x, U, d, rho);
+        for (const label t : tag)
+        {
+            if (t > maxTag_)
+            {
+                ++nNew;
+            }
+        }
+    }
+    reduce(nNow, sumOp<label>());
+    reduce(nNew, sumOp<label>());
+
+    const label n = nGlobal_ - (nNow - nNew);
+    if (n > 0)
+    {
+        nRemoved_ += n;
+        Info<< "DEM: " << n << " particles left LIGGGHTS' simulation box and"
+            << " were deleted by LIGGGHTS (" << nRemoved_ << " removed so"
+            << " far); make the DEM box enclose the fluid mesh's reach"
+            << endl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::scalar Foam::particleCouplings::DEM::constrainDeltaT
@@ -1031,8 +1303,42 @@ Foam::scalar Foam::particleCouplings::DEM::constrainDeltaT
     const scalar deltaT
 ) const
 {
+    const Time& runTime = mesh_.time();
     const scalar dtDEM = dem_->timeStep();
-    const scalar n = max(scalar(1), std::floor(deltaT/dtDEM*(1 + 1e-9)));
+
+    // During the run, a step the Courant numbers (or maxDeltaT) allow
+    // must hold one DEM step at least
+    if
+    (
+        runTime.timeIndex() > runTime.startTimeIndex()
+     && deltaT < dtDEM*(1 - 1e-9)
+    )
+    {
+        FatalErrorInFunction
+            << "At t = " << runTime.timeName() << " the Courant numbers"
+            << " (maxCo, maxAlphaCo in " << runTime.controlDict().name()
+            << ") allow a time step of " << deltaT << " s, less than the"
+            << " DEM time step " << dtDEM << " s (timestep in " << input_
+            << ")." << nl
+            << "    Reduce the DEM timestep; the last written time is kept"
+            << " as it was" << exit(FatalError);
+    }
+
+    scalar n = max(scalar(1), std::floor(deltaT/dtDEM*(1 + 1e-9)));
+
+    // End on endTime (to the nearest DEM step): the last step takes what
+    // is left, the one before half of what is left for two steps (else
+    // OpenFOAM stops short, less than half a step before endTime)
+    const scalar left =
+        std::round((runTime.endTime().value() - runTime.value())/dtDEM);
+    if (left >= 1 && left <= n)
+    {
+        n = left;
+    }
+    else if (left > n && left < 2*n)
+    {
+        n = std::ceil(0.5*left);
+    }
     return n*dtDEM;
 }
 
@@ -1070,6 +1376,7 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
         }
 
         dem_->advance(nSteps);
+        countVanished();
 
         const scalar drift =
             dem_->time() - timeOffset_ - mesh_.time().value();

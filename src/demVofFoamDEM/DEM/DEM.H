@@ -236,6 +236,14 @@ class DEM
         //- Writes the particle state with the fields
         autoPtr<regIOobject> writer_;
 
+        //- What the last write of the state wrote (for the completion
+        //  record of the time): restart file, its size and checksum,
+        //  grain count, DEM step, checksum of the grains
+        dictionary record_;
+
+        //- Largest tag seen so far (grains with larger tags are new)
+        label maxTag_;
+
 
     // Private Member Functions
 
@@ -283,6 +291,28 @@ class DEM
 
         //- Write LIGGGHTS' restart file into the time directory
         void writeRestart();
+
+        //- The case directory (of a serial case too, whatever its name)
+        fileName caseRoot() const;
+
+        //- SHA1 of a file's bytes
+        static word fileDigest(const fileName& file);
+
+        //- SHA1 of LIGGGHTS' grains (tags, positions, velocities in tag
+        //  order), the same on every rank
+        word grainsDigest() const;
+
+        //- The LIGGGHTS restart of the start time, checked against its
+        //  completion record (empty for an initial state)
+        fileName findRestart();
+
+        //- Check that LIGGGHTS continues the state written at the start
+        //  time (after the DEM input ran)
+        void checkRestarted(const fileName& restart) const;
+
+        //- Count the grains LIGGGHTS deleted itself (left its box) since
+        //  the last coupling
+        void countVanished();
 
 
 public:
@@ -341,7 +371,10 @@ public:
 
         //- Write the particles (VTK) and LIGGGHTS' restart: called when
         //  the fields are written
-        void writeState();
+        bool writeState();
+
+        //- What the last write wrote, for the time's completion record
+        virtual dictionary writeRecord() const;
 };
 
 

@@ -13,6 +13,7 @@ License
 
 // LIGGGHTS first: its headers must not see OpenFOAM's macros
 #include <mpi.h>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +27,12 @@ License
 #include "fix.h"
 #include "update.h"
 #include "domain.h"
+#include "fix_cfd_coupling.h"
+#include <dlfcn.h>
+#include <sys/stat.h>
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include "liggghtsWrapper.H"
 #include "Pstream.H"
@@ -38,12 +45,90 @@ namespace
 {
 
 // What the process is doing inside LIGGGHTS, if anything
-bool insideLiggghts = false;
+std::atomic<bool> insideLiggghts(false);
 std::string currentCall;
 std::string currentInput;
 std::string currentLog;
 std::string currentScreen;
 bool reported = false;
+
+// The instance, for the error report
+LAMMPS_NS::LAMMPS* currentLmp = nullptr;
+
+// Sizes of the log and this rank's screen when the current call began
+std::atomic<long long> logAtEnter(0);
+std::atomic<long long> screenAtEnter(0);
+
+// The most LIGGGHTS may write to its log or a screen in one call: more is
+// a message repeated without end (a warning in a loop), which stops the run
+const long long maxOutputPerCall = 32LL*1024*1024;
+
+// Watch the stdio streams LIGGGHTS closes (its restart file): set when a
+// write to one of them failed
+std::atomic<bool> watchCloses(false);
+std::atomic<bool> closeFailed(false);
+
+long long fileSize(const std::string& f)
+{
+    struct stat st;
+    return (!f.empty() && ::stat(f.c_str(), &st) == 0) ? st.st_size : 0;
+}
+
+// The access to FixCfdCoupling's private couple_nevery_ that C++ allows
+// through an explicit template instantiation (no header is changed)
+struct coupleEveryTag
+{
+    typedef int LAMMPS_NS::FixCfdCoupling::*type;
+    friend type memberOf(coupleEveryTag);
+};
+
+template<class Tag, typename Tag::type Member>
+struct exposeMember
+{
+    friend typename Tag::type memberOf(Tag)
+    {
+        return Member;
+    }
+};
+
+template struct exposeMember
+<
+    coupleEveryTag, &LAMMPS_NS::FixCfdCoupling::couple_nevery_
+>;
+
+// LIGGGHTS' output during a call, every half second: beyond the bound, say
+// so and end the process (LIGGGHTS would not return)
+void watchOutput()
+{
+    while (true)
+    {
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        if (!insideLiggghts)
+        {
+            continue;
+        }
+        const long long nLog = fileSize(currentLog) - logAtEnter;
+        const long long nScreen = fileSize(currentScreen) - screenAtEnter;
+        if (nLog > maxOutputPerCall || nScreen > maxOutputPerCall)
+        {
+            std::fprintf
+            (
+                stderr,
+                "\n--> demVofFoam: LIGGGHTS wrote more than %lld MB to %s"
+                " during %s: a message repeated without end.\n"
+                "    DEM input: %s\n"
+                "    Look at the last lines of that file; the run is"
+                " stopped, the last written time is kept as it was.\n\n",
+                maxOutputPerCall/(1024*1024),
+                (nLog > maxOutputPerCall ? currentLog : currentScreen).c_str(),
+                currentCall.c_str(),
+                currentInput.c_str()
+            );
+            std::fflush(stderr);
+            std::_Exit(1);
+        }
+    }
+}
 
 void atExitReport()
 {
@@ -64,6 +149,25 @@ LAMMPS_NS::Fix* dragForceFix(LAMMPS_NS::LAMMPS* lmp)
 }
 
 } // End anonymous namespace
+
+
+// A stdio stream closed while LIGGGHTS writes its restart: a write error
+// (a full disk, a quota) is recorded.  LIGGGHTS does not check its writes;
+// the stream's error flag and the result of the close tell.
+extern "C" int fclose(FILE* fp)
+{
+    typedef int (*closeFn)(FILE*);
+    static closeFn realClose =
+        reinterpret_cast<closeFn>(::dlsym(RTLD_NEXT, "fclose"));
+
+    const bool bad = watchCloses && fp && std::ferror(fp);
+    const int status = realClose(fp);
+    if (watchCloses && (bad || status != 0))
+    {
+        closeFailed = true;
+    }
+    return status;
+}
 
 
 // LIGGGHTS' Error::one ends with MPI_Abort: report its message first.
@@ -90,11 +194,13 @@ void Foam::liggghtsWrapper::reportAbort()
     std::fflush(nullptr);
 
     // LIGGGHTS' own lines starting with ERROR, from this rank's screen
+    // (printable characters only, at most 20 lines)
     std::string message;
     std::ifstream in(currentScreen.c_str());
     std::string line;
     bool keep = false;
-    while (std::getline(in, line))
+    int nLines = 0;
+    while (std::getline(in, line) && nLines < 20)
     {
         if (line.compare(0, 5, "ERROR") == 0)
         {
@@ -102,12 +208,30 @@ void Foam::liggghtsWrapper::reportAbort()
         }
         if (keep)
         {
-            message += "    " + line + "\n";
+            std::string clean;
+            for (const char c : line)
+            {
+                if (std::isprint(static_cast<unsigned char>(c)))
+                {
+                    clean += c;
+                }
+            }
+            message += "    " + clean + "\n";
+            ++nLines;
         }
     }
     if (message.empty())
     {
-        message = "    (no message on this rank's LIGGGHTS screen)\n";
+        message =
+            "    (no message on this rank's LIGGGHTS screen: look at the"
+            " log)\n";
+    }
+    if (currentLmp && currentLmp->atom && currentLmp->atom->natoms == 0)
+    {
+        message +=
+            "    LIGGGHTS holds no particles at this point: the DEM input"
+            " creates none\n    (create_atoms, read_restart or an insertion"
+            " fix before the first run)\n";
     }
 
     std::fprintf
@@ -131,9 +255,11 @@ void Foam::liggghtsWrapper::reportAbort()
 
 void Foam::liggghtsWrapper::enter(const string& what) const
 {
-    insideLiggghts = true;
     currentCall = what;
     currentInput = input_;
+    logAtEnter = fileSize(currentLog);
+    screenAtEnter = fileSize(currentScreen);
+    insideLiggghts = true;
 }
 
 
@@ -172,16 +298,38 @@ Foam::liggghtsWrapper::liggghtsWrapper
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
 
-    mkDir(logFile_.path());
     screenFile_ = logFile_ + ".screen";
     if (rank > 0)
     {
         screenFile_ += "." + Foam::name(rank);
     }
 
-    currentLog = logFile_;
+    // The log and the screen must be writable (a read-only case, a full
+    // disk): LIGGGHTS would stop without a word
+    {
+        mkDir(logFile_.path());
+        const fileName& f = (rank == 0 ? logFile_ : screenFile_);
+        FILE* probe = std::fopen(f.c_str(), "a");
+        const bool ok = probe && std::fclose(probe) == 0;
+        if (!ok)
+        {
+            FatalErrorInFunction
+                << "Cannot write LIGGGHTS' log " << f << " (keyword 'log' of"
+                << " the DEM dictionary in constant/couplingProperties):"
+                << " is the case directory writable?" << exit(FatalError);
+        }
+    }
+
+    currentLog = (rank == 0 ? std::string(logFile_) : std::string());
     currentScreen = screenFile_;
     std::atexit(atExitReport);
+
+    static bool watching = false;
+    if (!watching)
+    {
+        std::thread(watchOutput).detach();
+        watching = true;
+    }
 
     std::vector<std::string> argStrings
     {
@@ -207,6 +355,7 @@ Foam::liggghtsWrapper::liggghtsWrapper
     // messages there (Error::one only there)
     LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
     lmp->screen = std::fopen(std::string(screenFile_).c_str(), "w");
+    currentLmp = lmp;
     leave();
 }
 
@@ -220,6 +369,7 @@ Foam::liggghtsWrapper::~liggghtsWrapper()
         LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
         FILE* screen = lmp->screen;
         lmp->screen = nullptr;
+        currentLmp = nullptr;
         lammps_close(lmp_);
         if (screen)
         {
@@ -276,10 +426,56 @@ void Foam::liggghtsWrapper::advance(const label nSteps)
 }
 
 
-void Foam::liggghtsWrapper::writeRestart(const fileName& file)
+bool Foam::liggghtsWrapper::writeRestart(const fileName& file)
 {
+    closeFailed = false;
+    watchCloses = true;
     command("write_restart " + file);
+    watchCloses = false;
     setUpNext_ = true;
+
+    int failed = closeFailed ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    return !failed;
+}
+
+
+void Foam::liggghtsWrapper::deleteParticles(const labelList& tags)
+{
+    if (tags.empty())
+    {
+        return;
+    }
+    string ids;
+    for (const label t : tags)
+    {
+        ids += " " + Foam::name(t);
+    }
+    command("group demVofLost id" + ids);
+    command("delete_atoms group demVofLost compress no");
+    command("group demVofLost delete");
+
+    // The atom arrays were compacted: the next run sets LIGGGHTS up
+    // afresh (neighbour lists, ghosts), as after a restart
+    setUpNext_ = true;
+}
+
+
+Foam::label Foam::liggghtsWrapper::quietCoupling()
+{
+    LAMMPS_NS::FixCfdCoupling* fix =
+        dynamic_cast<LAMMPS_NS::FixCfdCoupling*>
+        (
+            asLmp(lmp_)->modify->find_fix_style_strict("couple/cfd", 0)
+        );
+    if (!fix)
+    {
+        return 0;
+    }
+    int& every = fix->*memberOf(coupleEveryTag());
+    const label old = every;
+    every = 0;
+    return old;
 }
 
 

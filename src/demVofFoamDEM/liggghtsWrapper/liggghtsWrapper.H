@@ -135,7 +135,18 @@ public:
             //  run starts with LIGGGHTS' set-up (neighbour lists built,
             //  atoms sorted, forces evaluated), as a run restarted from the
             //  file does, so that both continue identically
-            void writeRestart(const fileName& file);
+            //  Returns false if a write to the file failed (a full disk),
+            //  on every rank
+            bool writeRestart(const fileName& file);
+
+            //- Delete the particles of these tags (the same list on every
+            //  rank); the next run starts with LIGGGHTS' set-up
+            void deleteParticles(const labelList& tags);
+
+            //- Make fix couple/cfd quiet: with demVofFoam driving the
+            //  coupling its couple_every only prints a line every so many
+            //  DEM steps.  Returns the value it had (0 if none)
+            label quietCoupling();
 
 
         // State

@@ -95,6 +95,34 @@ Foam::scalar Foam::demVof::readPositive
 }
 
 
+const Foam::dictionary& Foam::demVof::modelDict
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (e && !e->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << "'" << key << "' in " << dict.name() << " must be a"
+            << " dictionary: write " << key << " { type ";
+        ITstream& is = e->stream();
+        if (is.size())
+        {
+            FatalIOError<< is[0];
+        }
+        else
+        {
+            FatalIOError<< "<name>";
+        }
+        FatalIOError
+            << "; } (with the model's keywords inside)" << exit(FatalIOError);
+    }
+    return e ? e->dict() : dictionary::null;
+}
+
+
 Foam::PtrList<Foam::dictionary> Foam::demVof::readNamedDicts
 (
     const dictionary& dict,

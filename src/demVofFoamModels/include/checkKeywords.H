@@ -52,6 +52,10 @@ scalar readBounded
 //- Read a required scalar and fail unless it is strictly positive
 scalar readPositive(const dictionary& dict, const word& key);
 
+//- The model dictionary "key { type ...; }" of dict (empty if absent: the
+//  defaults); a plain entry "key name;" is an error that shows the form
+const dictionary& modelDict(const dictionary& dict, const word& key);
+
 //- The named sub-dictionaries of a list "key ( name { ... } ... );" or of
 //  a dictionary "key { name { ... } ... }", in order; anything else in it
 //  is an error

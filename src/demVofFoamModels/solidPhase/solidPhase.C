@@ -331,7 +331,7 @@ Foam::solidPhase::solidPhase(const fvMesh& mesh)
         dict_.lookupOrDefault<word>("particles", "none")
     );
 
-    const dictionary& voidDict = dict_.subOrEmptyDict("voidFraction");
+    const dictionary& voidDict = demVof::modelDict(dict_, "voidFraction");
     // The models of particles from the DEM have more keywords (they
     // check them); an unknown particles type is reported by its selection
     if (particlesType == "none" || particlesType == "frozenBed")
@@ -343,7 +343,7 @@ Foam::solidPhase::solidPhase(const fvMesh& mesh)
 
     faceModel_ = faceVoidFraction::New
     (
-        dict_.subOrEmptyDict("faceVoidFraction"),
+        demVof::modelDict(dict_, "faceVoidFraction"),
         mesh_
     );
 

@@ -243,6 +243,13 @@ public:
                 return particles_->constrainDeltaT(deltaT);
             }
 
+            //- What the particle coupling wrote at this write time, for
+            //  the time's completion record
+            dictionary writeRecord() const
+            {
+                return particles_->writeRecord();
+            }
+
             //- Move the solid to the current time level (after ++runTime)
             void advance();
 

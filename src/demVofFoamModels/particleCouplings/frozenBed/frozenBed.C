@@ -89,7 +89,7 @@ Foam::particleCouplings::frozenBed::frozenBed
             Zero
         )
     ),
-    drag_(dragModel::New(couplingDict.subOrEmptyDict("drag"))),
+    drag_(dragModel::New(demVof::modelDict(couplingDict, "drag"))),
     boxes_(),
     boxFraction_(),
     cellBb_(),

@@ -155,10 +155,11 @@ public:
         )
         {}
 
-        //- Write the particle state with the fluid fields
-        virtual bool write() const
+        //- What the coupling wrote with the fields at this write time,
+        //  for the time's completion record (empty: nothing)
+        virtual dictionary writeRecord() const
         {
-            return true;
+            return dictionary();
         }
 };
 
