@@ -20,7 +20,7 @@ import foam
 
 @pytest.fixture(scope="module")
 def goodCase(workdir):
-    case = dem.dem_box(
+    case = dem.restart_box(
         workdir, "inputErrors_base", (0.02, 0.02, 0.04), (5, 5, 10),
         "create_atoms 1 single 0.0101 0.0102 0.02 units box\n"
         "set atom * diameter 0.001 density 2500",
@@ -73,6 +73,19 @@ def replace(path, old, new):
 
 def cp(case):
     return case.path / "constant" / "couplingProperties"
+
+
+def create(case):
+    """The grains' first stage (LIGGGHTS alone), to be edited"""
+    return case.path / "DEM" / "in.create"
+
+
+def fresh(case):
+    """Start afresh from 0 with the edited first stage (LIGGGHTS reads the
+    grains it writes): the grains of the latest time are not continued."""
+    case.run("liggghts", "-in", "DEM/in.create", "-log", "DEM/log.create",
+             "-screen", "none", log="liggghts_create")
+    case.foam_dict("system/controlDict", "startFrom", "startTime")
 
 
 ERRORS = {
@@ -128,28 +141,30 @@ ERRORS = {
         [r"deltaT = 1\.5e-05", r"controlDict",
          r"not a whole multiple of the DEM time step 1e-05"]),
     "particle outside the fluid mesh": (
-        lambda c: (replace(c.path / "DEM" / "in.liggghts",
+        lambda c: (replace(create(c),
                            "region          domain block 0 0.02",
                            "region          domain block 0 0.04"),
-                   replace(c.path / "DEM" / "in.liggghts",
+                   replace(create(c),
                            "create_atoms 1 single 0.0101 0.0102 0.02",
                            "create_atoms 1 single 0.0101 0.0102 0.02\n"
                            "create_atoms 1 single 0.03 0.0102 0.02"),
-                   shutil.rmtree(c.path / c.latest_time() / "DEM")),
+                   fresh(c)),
         [r"1 of the 2 particles", r"outside the fluid mesh",
          r"\(0\.03 0\.0102 0\.02\)"]),
     "particle too large for the model": (
         lambda c: (replace(cp(c), "type        divided;",
                            "type        centre;"),
-                   replace(c.path / "DEM" / "in.liggghts",
-                           "diameter 0.001", "diameter 0.006"),
-                   shutil.rmtree(c.path / c.latest_time() / "DEM")),
+                   replace(create(c), "diameter 0.001", "diameter 0.006"),
+                   fresh(c)),
         [r"too large for the void fraction model 'centre'",
          r"kernel"]),
     "non-positive density": (
         lambda c: (replace(c.path / "DEM" / "in.liggghts",
-                           "density 2500", "density 0"),
-                   shutil.rmtree(c.path / c.latest_time() / "DEM")),
+                           "read_restart    ${restart}",
+                           "read_restart    ${restart}\n"
+                           "set atom * density 0"),
+                   c.foam_dict("system/controlDict", "startFrom",
+                               "startTime")),
         [r"(diameter or density that is not positive|ERROR)"]),
     "coupling interval": (
         lambda c: replace(cp(c), 'input       "DEM/in.liggghts";',

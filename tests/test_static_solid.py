@@ -163,3 +163,49 @@ def test_slope_liquid_fraction_bounded(slopeTank):
     bounds = foam.alpha_bounds(slopeTank.log("demVofFoam"))
     assert bounds[:, 0].min() > -1e-4
     assert bounds[:, 1].max() < 1 + 1e-6
+
+
+def surface_case(workdir, name, edit):
+    case = foam.Case.copy(foam.CASES / "unitBox", workdir / ("ssf_" + name))
+    case.run("blockMesh")
+    (case.path / "constant" / "triSurface").mkdir(exist_ok=True)
+    stl = case.path / "constant" / "triSurface" / "oct.stl"
+    octahedron_stl(stl, (0.5625, 0.5, 0.5), 0.3125)
+    edit(stl)
+    (case.path / "system" / "setSolidFractionDict").write_text(
+        header("dictionary", "setSolidFractionDict")
+        + "minOpenFraction 0;\n\nregions\n(\n    solid %s\n);\n"
+        % REGIONS["surface"][0])
+    proc = case.run("setSolidFraction", check=False)
+    return proc.returncode, case.log("setSolidFraction"), case
+
+
+def test_surface_with_a_reversed_facet_is_refused(workdir):
+    """One facet of the closed surface reversed: it used to give half the
+    solid volume, silently; now refused, with the count of such edges."""
+    def reverse_first(stl):
+        lines = stl.read_text().splitlines()
+        i = lines.index("  outer loop")
+        lines[i + 1], lines[i + 2] = lines[i + 2], lines[i + 1]
+        stl.write_text("\n".join(lines) + "\n")
+    status, log, case = surface_case(workdir, "reversed", reverse_first)
+    assert status != 0
+    assert "is not consistently oriented: 3 edges" in log
+    assert not (case.path / "0" / "solidFraction").exists()
+
+
+def test_surface_in_millimetres_is_refused(workdir):
+    """The same surface in millimetres (1000 times too large, outside the
+    unit box): no solid in the mesh is an error naming the region."""
+    def scale(stl):
+        out = []
+        for line in stl.read_text().splitlines():
+            w = line.split()
+            if w and w[0] == "vertex":
+                line = "   vertex " + " ".join(
+                    "%.9g" % (1000 * float(x) + 5000) for x in w[1:])
+            out.append(line)
+        stl.write_text("\n".join(out) + "\n")
+    status, log, case = surface_case(workdir, "millimetres", scale)
+    assert status != 0
+    assert "puts no solid into the mesh" in log and "millimetres" in log

@@ -581,3 +581,108 @@ def test_parallel_to_other_rank_count_keeps_grains(parallel, continuous,
     decompose(case, 3, "-force")
     case.run("demVofFoam", np=3)
     assert_grains_follow(case, continuous)
+
+
+# ------------------------------------- static solid, function objects, dt
+
+
+@pytest.fixture(scope="module")
+def slope(workdir):
+    """The 2D tank with a 45 degree porous-solid slope (test_static_solid's
+    case), filled from the bottom, written at 0.1 and 0.2 s."""
+    case = foam.Case.copy(foam.CASES / "slopeTank", workdir / "integrity_slope")
+    for k, v in (("endTime", 0.2), ("writeInterval", 0.1)):
+        case.foam_dict("system/controlDict", k, v)
+    case.run("blockMesh")
+    case.run("setSolidFraction")
+    case.run("subsetMesh", "-overwrite", "fluidCells", "-patch", "slope")
+    case.run("setFields")
+    case.run("demVofFoam")
+    return case
+
+
+def test_lost_solidFraction_stops(slope, workdir):
+    """The latest time's solidFraction removed: the static slope would be
+    dropped (liquid volume off by percents); an error naming it."""
+    case = clone(slope, workdir, "lostSolid", 0.2)
+    case.foam_dict("system/controlDict", "endTime", 0.3)
+    (case.path / "0.2" / "solidFraction").unlink()
+    status, log, kept = run_broken(case)
+    assert status != 0 and kept
+    assert "solidFraction (missing)" in log
+
+
+def test_unwritable_postProcessing_stops(slope, workdir):
+    """postProcessing is a plain file: the wave gauge cannot write its
+    series; the run stops naming the file (it used to go on without it)."""
+    case = clone(slope, workdir, "postProcessing", 0.1)
+    shutil.rmtree(case.path / "0.2", ignore_errors=True)
+    pp = case.path / "postProcessing"
+    shutil.rmtree(pp, ignore_errors=True)
+    pp.write_text("not a directory\n")
+    status, log, kept = run_broken(case)
+    assert status != 0 and kept
+    assert "The function object 'gauges'" in log and "did not start" in log
+    assert "is not, in fact, a directory" in log
+
+
+def test_deltaT_edit_during_a_run_is_used(workdir):
+    """A fixed deltaT edited in controlDict while the run goes on
+    (runTimeModifiable yes): the new step is used from the next step, and
+    said (OpenFOAM's Time ignored it once the solver had set one)."""
+    case = box(workdir, "integrity_deltaT", ENDTIME=0.5, DELTAT=2e-4,
+               WRITEINTERVAL=1)
+    for k, v in (("adjustTimeStep", "no"), ("runTimeModifiable", "yes")):
+        case.foam_dict("system/controlDict", k, v)
+    # an edit seen at the next step (OpenFOAM waits 10 s by default)
+    with open(case.path / "system" / "controlDict", "a") as f:
+        f.write("\nOptimisationSwitches { fileModificationSkew 0; }\n")
+    logfile = case.path / "log.demVofFoam"
+    with open(logfile, "w") as out:
+        proc = subprocess.Popen(["demVofFoam"], cwd=case.path, stdout=out,
+                                stderr=subprocess.STDOUT)
+        for _ in range(600):
+            if "Time = 0.01\n" in logfile.read_text():
+                break
+            proc.poll()
+            assert proc.returncode is None
+            __import__("time").sleep(0.05)
+        case.foam_dict("system/controlDict", "deltaT", 1e-3)
+        assert proc.wait(timeout=300) == 0
+    log = logfile.read_text()
+    assert "deltaT = 0.001 s from" in log
+    times = foam.log_values(log, r"(?m)^Time = (\S+)$")
+    steps = np.diff(times)
+    assert steps[0] == pytest.approx(2e-4, rel=1e-9)
+    assert steps[-1] == pytest.approx(1e-3, rel=1e-9)
+    assert abs(times[-1] - 0.5) <= 0.5e-3 + 1e-12
+
+
+def test_kernel_too_coarse_message(workdir):
+    """Grains too large for the kernel model: the message does not suggest
+    the kernel model it already uses."""
+    case = dem.restart_box(
+        workdir, "integrity_kernel", L, (20, 20, 40),
+        "create_atoms 1 single 0.0101 0.0102 0.02 units box\n"
+        "set atom * diameter 0.005 density 2500",
+        ENDTIME=0.005, DELTAT=1e-4, MAXDELTAT=1e-4, WRITEINTERVAL=1,
+        VOIDFRACTION="kernel")
+    case.run("blockMesh")
+    proc = case.run("demVofFoam", check=False)
+    log = case.log("demVofFoam")
+    assert proc.returncode != 0
+    assert "too large for the void fraction model 'kernel'" in log
+    assert "Use a coarser mesh or smaller grains" in log
+    assert "Use 'type kernel;'" not in log
+
+
+def test_unwritable_liggghts_log_message(workdir):
+    """LIGGGHTS' log cannot be created (here a directory stands in its
+    place): the message names it and the keyword, instead of 'LIGGGHTS
+    stopped ... (no message)'."""
+    case = box(workdir, "integrity_logPath", ENDTIME=0.005)
+    (case.path / "DEM" / "log.liggghts").mkdir()
+    proc = case.run("demVofFoam", check=False)
+    log = case.log("demVofFoam")
+    assert proc.returncode != 0
+    assert re.search(r"Cannot write LIGGGHTS' log \S*DEM/log\.liggghts", log)

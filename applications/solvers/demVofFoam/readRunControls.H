@@ -32,3 +32,5 @@ if (!adjustTimeStep && runTime.controlDict().found("deltaT"))
             << endl;
     }
 }
+
+#include "checkFunctionObjects.H"

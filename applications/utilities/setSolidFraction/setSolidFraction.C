@@ -71,6 +71,7 @@ Usage
 
 #include "fvCFD.H"
 #include "triSurface.H"
+#include <set>
 #include "cellSet.H"
 #include "convexPolyhedron.H"
 #include "checkKeywords.H"
@@ -209,6 +210,31 @@ void addSurface
             << exit(FatalIOError);
     }
 
+    // Consistently oriented: each edge is gone along in opposite directions
+    // by its two triangles (one reversed facet would halve the volume)
+    {
+        std::set<std::pair<label, label>> directed;
+        label nReversed = 0;
+        for (const labelledTri& t : surf)
+        {
+            for (label k = 0; k < 3; ++k)
+            {
+                if (!directed.insert({t[k], t[(k + 1) % 3]}).second)
+                {
+                    ++nReversed;
+                }
+            }
+        }
+        if (nReversed)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Surface '" << file << "' is not consistently oriented: "
+                << nReversed << " edges are gone along in the same direction"
+                << " by both their triangles (reversed facets). Orient it"
+                << " (e.g. surfaceOrient) and run again" << exit(FatalIOError);
+        }
+    }
+
     // Orientation from the signed volume
     scalar sixV = 0;
     for (const labelledTri& t : surf)
@@ -297,6 +323,8 @@ int main(int argc, char *argv[])
 
         Info<< "Region " << r.dictName() << ": " << type << endl;
 
+        const scalar before = gSum(so*mesh.V().field());
+
         if (type == "halfSpace")
         {
             addConvex(mesh, bbs, List<halfSpace>(1, readHalfSpace(r)), 1, so);
@@ -339,6 +367,17 @@ int main(int argc, char *argv[])
                 << "Unknown region type '" << type << "' (keyword 'type' in "
                 << r.name() << ")" << nl
                 << "Valid types are : (halfSpace convex box surface)"
+                << exit(FatalIOError);
+        }
+
+        const scalar added = gSum(so*mesh.V().field()) - before;
+        if (!(added > 1e-12*gSum(mesh.V().field())))
+        {
+            FatalIOErrorInFunction(r)
+                << "Region " << r.name() << " (type " << type << ") puts no"
+                << " solid into the mesh: it lies outside the mesh bounds "
+                << boundBox(mesh.points(), true) << " (a surface in"
+                << " millimetres? OpenFOAM's lengths are metres)"
                 << exit(FatalIOError);
         }
     }

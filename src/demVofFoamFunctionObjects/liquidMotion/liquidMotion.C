@@ -11,6 +11,7 @@ License
 
 \*---------------------------------------------------------------------------*/
 
+#include "checkWritten.H"
 #include "liquidMotion.H"
 #include "volFields.H"
 #include "fvcCurl.H"
@@ -144,6 +145,7 @@ bool Foam::functionObjects::liquidMotion::write()
         writeFileHeader(file());
         writeCurrentTime(file());
         file() << tab << Umax << tab << ke << tab << circ << endl;
+        demVof::checkWritten(file(), name());
     }
 
     Log << type() << " " << name() << " write:" << nl

@@ -11,6 +11,7 @@ License
 
 \*---------------------------------------------------------------------------*/
 
+#include "checkWritten.H"
 #include "surfaceElevation.H"
 #include "volFields.H"
 #include "uniformDimensionedFields.H"
@@ -396,6 +397,7 @@ bool Foam::functionObjects::surfaceElevation::write()
             file() << tab << e;
         }
         file() << endl;
+        demVof::checkWritten(file(), name());
     }
 
     Log << type() << " " << name() << " write:" << nl
