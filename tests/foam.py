@@ -100,6 +100,24 @@ class Case:
             if new != text:
                 f.write_text(new)
 
+    def decompose_dict(self, n, split="z"):
+        """system/decomposeParDict: n subdomains, simple, along split."""
+        counts = ["1", "1", "1"]
+        counts["xyz".index(split)] = str(n)
+        (self.path / "system" / "decomposeParDict").write_text(
+            "FoamFile { version 2.0; format ascii; class dictionary;"
+            " object decomposeParDict; }\n"
+            "numberOfSubdomains %d;\nmethod simple;\n"
+            "coeffs { n (%s); }\n" % (n, " ".join(counts)))
+
+    def prepare_slope_tank(self):
+        """Mesh of the slopeTank case: blockMesh, the static slope, its
+        solid cells removed, the water set."""
+        self.run("blockMesh")
+        self.run("setSolidFraction")
+        self.run("subsetMesh", "-overwrite", "fluidCells", "-patch", "slope")
+        self.run("setFields")
+
     def log(self, name):
         return (self.path / ("log." + name)).read_text(errors="replace")
 

@@ -32,11 +32,7 @@ def suspension(workdir, name):
         MAXDELTAT=5e-4, WRITEINTERVAL=0.004, YOUNG=5e6, DEMDT=5e-6,
         SKIN=1e-4, FRICTION=0.3, VOIDFRACTION="kernel",
         PROBEX=0.005, PROBEY=0.005, PROBEZ0=0.001, PROBEZ1=0.029)
-    (case.path / "system" / "decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary;"
-        " object decomposeParDict; }\n"
-        "numberOfSubdomains 2;\nmethod simple;\n"
-        "coeffs { n (1 1 2); }\n")
+    case.decompose_dict(2)
     case.run("blockMesh")
     return case
 

@@ -1,13 +1,13 @@
-"""Momentum exchange where a landslide needs it: the explicit part of the
-drag reaches each cell's velocity as the particles of that cell lose it,
-and the kernel puts grains into the open volume of cut cells only.
+"""Momentum exchange: the explicit drag of a cell reaches that cell's
+fluid; the Wen-Yu branch of the default drag against its correlation; a
+fluid force held longer than twice a grain's response time is refused.
 """
 
 import numpy as np
 import pytest
 
 import foam
-from test_fluid_core import coupling_properties
+from test_fluid_core import coupling_properties, packed_bed, RHO, MU
 
 V_BED = 0.1     # bed velocity [m/s]
 
@@ -51,9 +51,10 @@ drag
 
 def test_fluid_moves_with_a_strongly_coupled_bed(draggedBed):
     """In every cell the bed covers, its edges included, the fluid moves
-    with the bed within 1 %: the explicit drag Ksl U_p of a cell reaches
-    that cell (placed through the faces, the edge cells got a fraction of
-    it and lagged)."""
+    with the bed within 1 % (drag far above inertia: Ksl dt / rho about
+    20): the explicit drag Ksl U_p of a cell reaches that cell (0.08 %
+    measured).  Placed through the faces (DPMFoam's way, this solver
+    before), the edge cells got part of it and moved at 0.064 m/s."""
     case = draggedBed
     sp = case.field("particleFraction", "0.1")
     U = case.field("U", "0.1")
@@ -61,3 +62,66 @@ def test_fluid_moves_with_a_strongly_coupled_bed(draggedBed):
     assert inside.sum() >= 20
     assert np.abs(U[inside, 0] - V_BED).max() < 0.01 * V_BED
     assert np.abs(U[inside, 2]).max() < 0.01 * V_BED
+
+
+def fine_grain(workdir, name, interval):
+    import dem
+    case = dem.dem_box(
+        workdir, name, (0.02, 0.02, 0.04), (5, 5, 10),
+        "create_atoms 1 single 0.0101 0.0102 0.02 units box\n"
+        "set atom * diameter 1e-4 density 2500",
+        ENDTIME=0.02, DELTAT=5e-4, MAXDELTAT=5e-4, WRITEINTERVAL=1)
+    cp = case.path / "constant" / "couplingProperties"
+    cp.write_text(cp.read_text().replace(
+        'input       "DEM/in.liggghts";',
+        'input       "DEM/in.liggghts";\n    couplingInterval %d;' % interval))
+    case.run("blockMesh")
+    return case
+
+
+def test_force_held_beyond_response_time_is_refused(workdir):
+    """A 0.1 mm grain (tau_p = rho_p/K = 1.4 ms in Stokes drag) with its
+    fluid force held over 10 steps of 0.5 ms: the explicit exchange would
+    be unstable (T > 2 tau_p); the run stops, naming the grain and the
+    interval. Held over one step (0.5 ms) it runs."""
+    case = fine_grain(workdir, "responseTime10", 10)
+    proc = case.run("demVofFoam", check=False)
+    log = case.log("demVofFoam")
+    assert proc.returncode != 0
+    assert "the fluid force on grain 1 is held over 0.005 s (10 CFD" in log
+    assert "unstable beyond 2 tau_p" in log
+    case = fine_grain(workdir, "responseTime1", 1)
+    case.run("demVofFoam")
+
+
+WEN_YU_CASES = [
+    # porosity, diameter [m], superficial velocity [m/s]: Re_p = 5 and 250
+    (0.9, 1e-3, 5e-3),
+    (0.85, 5e-3, 0.05),
+]
+
+
+def wen_yu(eps, d, Us):
+    """Pressure gradient [Pa/m] of a dilute fixed bed, Wen & Yu (1966):
+    0.75 C_D rho Us^2 (1 - eps) eps^-4.65 / d, C_D of Schiller-Naumann at
+    Re = rho Us d / mu."""
+    Re = RHO * Us * d / MU
+    cd = 24 / Re * (1 + 0.15 * Re**0.687) if Re <= 1000 else 0.44
+    return 0.75 * cd * RHO * Us**2 * (1 - eps) * eps**-4.65 / d
+
+
+@pytest.mark.parametrize("eps,d,Us", WEN_YU_CASES,
+                         ids=["eps%g-Re%g" % (e, RHO * u * d / MU)
+                              for e, d, u in WEN_YU_CASES])
+def test_wen_yu_pressure_drop(workdir, eps, d, Us):
+    """The Wen-Yu branch of the default drag on its own: the pressure
+    gradient in a fixed bed of porosity above 0.8 within 3 % of Wen & Yu's
+    correlation (the model's eps_p^-1.7 per particle volume gives
+    eps^-4.7 here, 0.5 to 0.8 % from the published -4.65; a wrong exponent,
+    -2.7, would be 11 to 18 % off)."""
+    case, eps, d, Us = packed_bed(workdir, eps, d, Us)
+    z = case.cell_centres()[:, 2]
+    p = case.field("p_rgh")
+    inside = (z > 0.2) & (z < 0.3)
+    slope = np.polyfit(z[inside], p[inside], 1)[0]
+    assert -slope == pytest.approx(wen_yu(eps, d, Us), rel=0.03)

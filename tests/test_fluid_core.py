@@ -195,9 +195,14 @@ def ergun(eps, d, Us):
 @pytest.fixture(scope="module", params=ERGUN_CASES,
                 ids=["eps%.1f-d%g-U%g" % c for c in ERGUN_CASES])
 def ergunBed(request, workdir):
-    eps, d, Us = request.param
+    return packed_bed(workdir, *request.param)
+
+
+def packed_bed(workdir, eps, d, Us):
+    """The column with a frozen bed of porosity eps and grains d from
+    z = 0.15 to 0.35 m, water coming in from below at Us (superficial)."""
     case = foam.Case.copy(foam.CASES / "column",
-                          workdir / ("ergun_%g_%g_%g" % request.param))
+                          workdir / ("ergun_%g_%g_%g" % (eps, d, Us)))
     case.run("blockMesh")
     U = (case.path / "0" / "U").read_text()
     (case.path / "0" / "U").write_text(

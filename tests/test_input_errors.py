@@ -189,6 +189,8 @@ def test_bad_input(goodCase, workdir, error):
         assert re.search(p, text), "no %r in the message:\n%s" % (
             p, text[-3000:])
     assert untouched, "an existing time directory changed"
+    # relayed LIGGGHTS messages are clean text
+    assert not re.search(r"[^\x09\x0a\x0d\x20-\x7e]", text)
 
 
 def test_good_case_restarts(goodCase, workdir):

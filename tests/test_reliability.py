@@ -23,6 +23,7 @@ import dem
 import foam
 
 FIELDS = ("U", "p_rgh", "alpha.water", "phi", "voidFraction")
+RESTART = Path("uniform") / "DEM" / "liggghts.restart"
 FOOTER = "// ************************************************************************* //"
 
 
@@ -154,7 +155,7 @@ def test_purgeWrite_removes_DEM_restart(slideBase, workdir):
     case.run("demVofFoam")
     times = [t for t in case.times() if t != "0"]
     assert len(times) == 1 and float(times[0]) == pytest.approx(0.06, abs=1e-3)
-    assert (case.path / times[0] / "uniform" / "DEM" / "liggghts.restart").is_file()
+    assert (case.path / times[0] / RESTART).is_file()
 
 
 # ------------------------------------------------------- parallel restart
@@ -174,7 +175,7 @@ def test_parallel_restart_identical(parallel, workdir):
     the end are the same bits (the LIGGGHTS restart is in processor0)."""
     proc0 = foam.Case(parallel.path / "processor0")
     first = proc0.times()[1]
-    assert (proc0.path / first / "uniform" / "DEM" / "liggghts.restart").is_file()
+    assert (proc0.path / first / RESTART).is_file()
     case = clone(parallel, workdir, "parallelRestarted", first)
     case.run("demVofFoam", np=2)
     last = proc0.times()[-1]
@@ -198,7 +199,8 @@ def test_reconstructed_restart_continues_in_serial(parallel, workdir):
         "endTime %g; writeInterval 1;\n" % (float(first) + 0.05))
     case.run("demVofFoam")
     log = case.log("demVofFoam")
-    assert re.search(r"DEM: restarting LIGGGHTS from \S*reliability_reconstructed/%s/uniform/DEM"
+    assert re.search(r"DEM: restarting LIGGGHTS from "
+                     r"\S*reliability_reconstructed/%s/uniform/DEM"
                      % re.escape(first), log)
     assert re.search(r"DEM coupling: 202 particles", log)
     tp, ep = demvofplot.elevation(parallel.path)
@@ -266,7 +268,7 @@ def test_signal_writes_complete_state(slideBase, workdir, sig):
     t = case.latest_time()
     assert 0.05 < float(t) < 1.0
     check_complete(case.path, t)
-    assert (case.path / t / "uniform" / "DEM" / "liggghts.restart").stat().st_size > 0
+    assert (case.path / t / RESTART).stat().st_size > 0
     ts, parts = final_particles(case)
     assert ts == pytest.approx(float(t), abs=1e-9) and parts["id"].size == 202
 
@@ -288,7 +290,7 @@ def test_signal_parallel(slideBase, workdir):
     assert t0 == t1 and float(t0) > 0.05
     for p in ("processor0", "processor1"):
         check_complete(case.path / p, t0)
-    assert (case.path / "processor0" / t0 / "uniform" / "DEM" / "liggghts.restart").is_file()
+    assert (case.path / "processor0" / t0 / RESTART).is_file()
 
 
 # ------------------------------------------------------ faults in a run

@@ -110,10 +110,7 @@ def slopeTank(workdir):
     """2D tank, 45 degree slope as static solid (cut cells kept, solid cells
     removed with subsetMesh), filled from the bottom for 5 s."""
     case = foam.Case.copy(foam.CASES / "slopeTank", workdir / "slopeTank")
-    case.run("blockMesh")
-    case.run("setSolidFraction")
-    case.run("subsetMesh", "-overwrite", "fluidCells", "-patch", "slope")
-    case.run("setFields")
+    case.prepare_slope_tank()
     case.run("demVofFoam")
     return case
 

@@ -512,17 +512,8 @@ def test_serial_case_named_processor(workdir):
 # ------------------------------------------------- changing the rank count
 
 
-DECOMPOSE = """FoamFile { version 2.0; format ascii; class dictionary;
-object decomposeParDict; }
-numberOfSubdomains %d;
-method simple;
-coeffs { n (1 1 %d); }
-"""
-
-
 def decompose(case, n, *args):
-    (case.path / "system" / "decomposeParDict").write_text(
-        DECOMPOSE % (n, n))
+    case.decompose_dict(n)
     case.run("decomposePar", "-latestTime", *args)
 
 
@@ -553,7 +544,7 @@ def test_serial_to_parallel_keeps_grains(continuous, workdir):
 def parallel(workdir):
     """2 ranks from 0 to 0.02."""
     case = box(workdir, "integrity_parallel", ENDTIME=0.02)
-    (case.path / "system" / "decomposeParDict").write_text(DECOMPOSE % (2, 2))
+    case.decompose_dict(2)
     case.run("decomposePar")
     case.run("demVofFoam", np=2)
     return case
@@ -593,10 +584,7 @@ def slope(workdir):
     case = foam.Case.copy(foam.CASES / "slopeTank", workdir / "integrity_slope")
     for k, v in (("endTime", 0.2), ("writeInterval", 0.1)):
         case.foam_dict("system/controlDict", k, v)
-    case.run("blockMesh")
-    case.run("setSolidFraction")
-    case.run("subsetMesh", "-overwrite", "fluidCells", "-patch", "slope")
-    case.run("setFields")
+    case.prepare_slope_tank()
     case.run("demVofFoam")
     return case
 

@@ -1,7 +1,21 @@
 {
     volScalarField rAU("rAU", 1.0/UEqn.A());
     surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
-    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p_rgh));
+
+    // The explicit part of the particle drag, Ksl U_p, is a cell source of
+    // H: each cell's velocity receives exactly rAU Ksl U_p, the momentum
+    // the particles of that cell lose (its face flux enters phiHbyA)
+    volVectorField HbyA
+    (
+        constrainHbyA
+        (
+            solids.exchange()
+          ? volVectorField(rAU*(UEqn.H() + solids.KslUp()))
+          : volVectorField(rAU*UEqn.H()),
+            U,
+            p_rgh
+        )
+    );
 
     // Velocity flux of the previous time level through the current open
     // face area, for the time-derivative flux correction
@@ -20,7 +34,7 @@
     }
 
     // Face forces: surface tension and gravity, weighted by the face
-    // porosity like the pressure gradient; the explicit particle drag
+    // porosity like the pressure gradient (balanced with it in still water)
     surfaceScalarField phig
     (
         epsfForce
@@ -29,11 +43,6 @@
           - ghf*fvc::snGrad(rho)
         )*rAUf*mesh.magSf()
     );
-
-    if (solids.exchange())
-    {
-        phig += fvc::flux(rAU*solids.KslUp());
-    }
 
     phiHbyA += phig;
 

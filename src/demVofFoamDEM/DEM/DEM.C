@@ -1249,12 +1249,52 @@ void Foam::particleCouplings::DEM::checkRestarted
             << " grains at DEM step " << step.c_str() << "; the restart "
             << restart << " holds " << record_.get<label>("nParticles")
             << " at step " << record_.get<string>("step").c_str()
-            << (grains == record_.get<string>("grains") ? "" : ", and the grains"
-                " differ") << "." << nl
+            << (
+                   grains == record_.get<string>("grains")
+                 ? "" : ", and the grains differ"
+               ) << "." << nl
             << "    The input must continue from it: 'read_restart"
             << " ${restart}' (with 'variable restart index <first-run"
             << " file>' for the first run), and change no grain before the"
             << " first run" << exit(FatalError);
+    }
+}
+
+
+void Foam::particleCouplings::DEM::checkResponseTime() const
+{
+    // The fluid force on a grain is computed from its velocity at the
+    // coupling and held over the coupling interval T: explicit in the
+    // grain's velocity, stable only while T < 2 tau_p, tau_p = rho_p/K
+    const scalar T = couplingInterval_*mesh_.time().deltaTValue();
+    scalar worst = 0;
+    label worstTag = -1;
+    forAll(K_, i)
+    {
+        const scalar ratio = T*K_[i]/rhoP_[i];
+        if (ratio > worst)
+        {
+            worst = ratio;
+            worstTag = tag_[i];
+        }
+    }
+    const scalar globalWorst = returnReduce(worst, maxOp<scalar>());
+    if (globalWorst >= 2)
+    {
+        if (worst < globalWorst)
+        {
+            worstTag = -1;
+        }
+        reduce(worstTag, maxOp<label>());
+        FatalErrorInFunction
+            << "At t = " << mesh_.time().timeName() << " the fluid force on"
+            << " grain " << worstTag << " is held over " << T << " s ("
+            << couplingInterval_ << " CFD step(s)), " << globalWorst
+            << " times its response time rho_p/K: the explicit exchange"
+            << " is unstable beyond 2 tau_p." << nl
+            << "    Reduce couplingInterval in " << couplingDict_.name()
+            << " or the time step (maxDeltaT, deltaT); the last written time"
+            << " is kept as it was" << exit(FatalError);
     }
 }
 
@@ -1266,19 +1306,11 @@ void Foam::particleCouplings::DEM::countVanished()
     // from an insertion) apart
     label nNow = dem_->nLocal();
     label nNew = 0;
+    for (const label t : dem_->localTags())
     {
-        labelList tag;
-        pointField x;
-        vectorField U;
-        scalarField d;
-        scalarField rho;
-        dem_->localParticles(tag, x, U, d, rho);
-        for (const label t : tag)
+        if (t > maxTag_)
         {
-            if (t > maxTag_)
-            {
-                ++nNew;
-            }
+            ++nNew;
         }
     }
     reduce(nNow, sumOp<label>());
@@ -1486,6 +1518,8 @@ void Foam::particleCouplings::DEM::setExchange
                 )
               : 0;
         }
+
+        checkResponseTime();
     }
 
     // Spread K V_p (and the explicit reaction of the last step) over the

@@ -310,6 +310,10 @@ class DEM
         //  time (after the DEM input ran)
         void checkRestarted(const fileName& restart) const;
 
+        //- Stop if the fluid force is held longer than twice a grain's
+        //  response time rho_p/K (explicit exchange unstable)
+        void checkResponseTime() const;
+
         //- Count the grains LIGGGHTS deleted itself (left its box) since
         //  the last coupling
         void countVanished();

@@ -570,6 +570,18 @@ void Foam::liggghtsWrapper::localParticles
 }
 
 
+Foam::labelList Foam::liggghtsWrapper::localTags() const
+{
+    const LAMMPS_NS::Atom* atom = asLmp(lmp_)->atom;
+    labelList tag(atom->nlocal);
+    forAll(tag, i)
+    {
+        tag[i] = atom->tag[i];
+    }
+    return tag;
+}
+
+
 void Foam::liggghtsWrapper::setFluidForce(const vectorField& F)
 {
     LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);

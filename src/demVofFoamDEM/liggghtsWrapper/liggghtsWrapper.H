@@ -192,6 +192,9 @@ public:
                 scalarField& rho
             ) const;
 
+            //- Tags of the local particles
+            labelList localTags() const;
+
             //- Set the fluid force on the local particles
             void setFluidForce(const vectorField& F);
 
