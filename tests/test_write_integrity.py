@@ -129,7 +129,7 @@ def test_record_lists_state(continuous):
     assert re.search(r"nParticles\s+27;", text)
     assert re.search(r"step\s+\"2000\";", text)
     size = (continuous.path / "0.02" / RESTART).stat().st_size
-    assert re.search(r"bytes\s+%d;" % size, text)
+    assert re.search(r"bytes\s+\"%d\";" % size, text)
 
 
 # ------------------------------------------------ damaged LIGGGHTS restart

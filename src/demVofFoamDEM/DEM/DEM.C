@@ -801,7 +801,7 @@ void Foam::particleCouplings::DEM::writeRestart()
     record_.add("restart", fileName("uniform/DEM/liggghts.restart"));
     if (Pstream::master())
     {
-        record_.add("bytes", label(Foam::fileSize(file)));
+        record_.add("bytes", string(std::to_string(Foam::fileSize(file))));
         record_.add("sha1", string(fileDigest(file)));
     }
     record_.add("nParticles", dem_->nGlobal());
@@ -1200,12 +1200,14 @@ Foam::fileName Foam::particleCouplings::DEM::findRestart()
         {
             problem = "it is missing";
         }
-        else if (label(Foam::fileSize(file)) != rec.get<label>("bytes"))
+        else if
+        (
+            std::to_string(Foam::fileSize(file)) != rec.get<string>("bytes")
+        )
         {
             problem =
-                "it has " + Foam::name(label(Foam::fileSize(file)))
-              + " bytes, " + Foam::name(rec.get<label>("bytes"))
-              + " were written";
+                "it has " + std::to_string(Foam::fileSize(file))
+              + " bytes, " + rec.get<string>("bytes") + " were written";
         }
         else if (fileDigest(file) != rec.get<string>("sha1"))
         {
