@@ -41,9 +41,15 @@ def restart_box(workdir, name, L, N, particles, **params):
     params.setdefault("WRITEFORMAT", "binary")
     case = dem_box(workdir, name, L, N, particles, template="demRestart",
                    **params)
+    write_first_restart(case)
+    return case
+
+
+def write_first_restart(case):
+    """Run the demRestart template's first stage, DEM/in.create, with
+    LIGGGHTS alone: it writes DEM/first.restart."""
     case.run("liggghts", "-in", "DEM/in.create", "-log", "DEM/log.create",
              "-screen", "none", log="liggghts_create")
-    return case
 
 
 def read_particles(path):

@@ -83,8 +83,7 @@ def create(case):
 def fresh(case):
     """Start afresh from 0 with the edited first stage (LIGGGHTS reads the
     grains it writes): the grains of the latest time are not continued."""
-    case.run("liggghts", "-in", "DEM/in.create", "-log", "DEM/log.create",
-             "-screen", "none", log="liggghts_create")
+    dem.write_first_restart(case)
     case.foam_dict("system/controlDict", "startFrom", "startTime")
 
 

@@ -491,8 +491,7 @@ def test_zero_particles_message(workdir):
     text = create.read_text()
     create.write_text(re.sub(r"lattice.*?set atom \* diameter 0\.002 density "
                              r"2500\n", "", text, flags=re.S))
-    case.run("liggghts", "-in", "DEM/in.create", "-log", "DEM/log.create",
-             "-screen", "none", log="liggghts_create")
+    dem.write_first_restart(case)
     proc = case.run("demVofFoam", check=False)
     log = case.log("demVofFoam")
     if proc.returncode != 0:

@@ -23,7 +23,7 @@ License
 #include "coupledPolyPatch.H"
 #include "HashSet.H"
 #include "addToRunTimeSelectionTable.H"
-#include "IFstream.H"
+#include "demVofTime.H"
 #include "SHA1.H"
 #include <fstream>
 
@@ -85,12 +85,37 @@ public:
         const bool
     ) const
     {
-        return dem_.writeState();
+        // A failed write stops the run (the time stays incomplete)
+        dem_.writeState();
+        return true;
     }
 };
 
 } // End namespace particleCouplings
 } // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The per-particle values of every rank, in rank order, on the master
+// (empty elsewhere); all ranks call
+template<class Container>
+Container gathered(const Container& local)
+{
+    using namespace Foam;
+    List<Container> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    return
+        Pstream::master()
+      ? ListListOps::combine<Container>(all, accessOp<Container>())
+      : Container();
+}
+
+} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -695,11 +720,10 @@ void Foam::particleCouplings::DEM::pushFluidForce(const vectorField& F)
 }
 
 
-bool Foam::particleCouplings::DEM::writeState()
+void Foam::particleCouplings::DEM::writeState()
 {
     writeParticles();
     writeRestart();
-    return true;
 }
 
 
@@ -730,29 +754,20 @@ Foam::word Foam::particleCouplings::DEM::grainsDigest() const
 {
     // LIGGGHTS' grains as it holds them now (all ranks), in tag order:
     // tags, positions and velocities, bit for bit
-    labelList tag;
-    pointField x;
-    vectorField U;
+    labelList localTag;
+    pointField localX;
+    vectorField localU;
     scalarField d;
     scalarField rho;
-    dem_->localParticles(tag, x, U, d, rho);
+    dem_->localParticles(localTag, localX, localU, d, rho);
 
-    List<labelList> allTag(Pstream::nProcs());
-    List<pointField> allX(Pstream::nProcs());
-    List<vectorField> allU(Pstream::nProcs());
-    allTag[Pstream::myProcNo()] = tag;
-    allX[Pstream::myProcNo()] = x;
-    allU[Pstream::myProcNo()] = U;
-    Pstream::gatherList(allTag);
-    Pstream::gatherList(allX);
-    Pstream::gatherList(allU);
+    const labelList tag(gathered(localTag));
+    const pointField x(gathered(localX));
+    const vectorField U(gathered(localU));
 
     word digest;
     if (Pstream::master())
     {
-        tag = ListListOps::combine<labelList>(allTag, accessOp<labelList>());
-        x = ListListOps::combine<pointField>(allX, accessOp<pointField>());
-        U = ListListOps::combine<vectorField>(allU, accessOp<vectorField>());
         labelList order;
         sortedOrder(tag, order);
         SHA1 sha;
@@ -819,59 +834,17 @@ Foam::dictionary Foam::particleCouplings::DEM::writeRecord() const
 
 void Foam::particleCouplings::DEM::writeParticles() const
 {
-    const label nProcs = Pstream::nProcs();
-    const label me = Pstream::myProcNo();
-
-    List<labelList> allTag(nProcs);
-    List<pointField> allX(nProcs);
-    List<vectorField> allU(nProcs);
-    List<scalarField> allD(nProcs);
-    List<scalarField> allRho(nProcs);
-    List<vectorField> allF(nProcs);
-
-    allTag[me] = tag_;
-    allX[me] = x_;
-    allU[me] = Up_;
-    allD[me] = d_;
-    allRho[me] = rhoP_;
-    allF[me] = F_;
-
-    Pstream::gatherList(allTag);
-    Pstream::gatherList(allX);
-    Pstream::gatherList(allU);
-    Pstream::gatherList(allD);
-    Pstream::gatherList(allRho);
-    Pstream::gatherList(allF);
+    const labelList tag(gathered(tag_));
+    const pointField x(gathered(x_));
+    const vectorField U(gathered(Up_));
+    const scalarField d(gathered(d_));
+    const scalarField rho(gathered(rhoP_));
+    const vectorField F(gathered(F_));
 
     if (!Pstream::master())
     {
         return;
     }
-
-    const labelList tag
-    (
-        ListListOps::combine<labelList>(allTag, accessOp<labelList>())
-    );
-    const pointField x
-    (
-        ListListOps::combine<pointField>(allX, accessOp<pointField>())
-    );
-    const vectorField U
-    (
-        ListListOps::combine<vectorField>(allU, accessOp<vectorField>())
-    );
-    const scalarField d
-    (
-        ListListOps::combine<scalarField>(allD, accessOp<scalarField>())
-    );
-    const scalarField rho
-    (
-        ListListOps::combine<scalarField>(allRho, accessOp<scalarField>())
-    );
-    const vectorField F
-    (
-        ListListOps::combine<vectorField>(allF, accessOp<vectorField>())
-    );
 
     const Time& runTime = mesh_.time();
     const fileName dir(caseRoot()/"VTK"/"particles");
@@ -1164,14 +1137,18 @@ Foam::fileName Foam::particleCouplings::DEM::findRestart()
     const Time& runTime = mesh_.time();
     const fileName timeDir(runTime.timePath());
 
-    if (!isFile(timeDir/"uniform"/"time"))
+    if (!demVof::demVofTime::written(timeDir))
     {
         // An initial state: LIGGGHTS starts from its input as it is
         return fileName::null;
     }
 
-    const fileName recordFile(timeDir/"uniform"/"demVofFoam");
-    if (!isFile(recordFile))
+    const fileName recordFile
+    (
+        timeDir/"uniform"/demVof::demVofTime::recordName
+    );
+    const dictionary record(demVof::demVofTime::readRecord(timeDir));
+    if (record.empty())
     {
         FatalErrorInFunction
             << "The start time " << runTime.timeName() << " has no"
@@ -1180,8 +1157,6 @@ Foam::fileName Foam::particleCouplings::DEM::findRestart()
             << " continued. Start from a complete time written by"
             << " demVofFoam" << exit(FatalError);
     }
-    IFstream is(recordFile);
-    const dictionary record(is);
     if (!record.isDict("particles"))
     {
         Info<< "DEM: the start time " << runTime.timeName() << " was"
@@ -1301,24 +1276,26 @@ void Foam::particleCouplings::DEM::checkResponseTime() const
 }
 
 
-void Foam::particleCouplings::DEM::countVanished()
+void Foam::particleCouplings::DEM::countVanished
+(
+    const label nBefore,
+    const label maxTagBefore
+)
 {
     // Grains that LIGGGHTS deleted itself (they left its simulation box):
     // those of the last coupling that are gone, new grains (larger tags,
     // from an insertion) apart
-    label nNow = dem_->nLocal();
     label nNew = 0;
-    for (const label t : dem_->localTags())
+    for (const label t : tag_)
     {
-        if (t > maxTag_)
+        if (t > maxTagBefore)
         {
             ++nNew;
         }
     }
-    reduce(nNow, sumOp<label>());
     reduce(nNew, sumOp<label>());
 
-    const label n = nGlobal_ - (nNow - nNew);
+    const label n = nBefore - (nGlobal_ - nNew);
     if (n > 0)
     {
         nRemoved_ += n;
@@ -1410,7 +1387,6 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
         }
 
         dem_->advance(nSteps);
-        countVanished();
 
         const scalar drift =
             dem_->time() - timeOffset_ - mesh_.time().value();
@@ -1431,8 +1407,15 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     timeDEM_ = timer.timeIncrement();
     exchangeTime_ = 0;
 
-    // The new particles, routed and mapped
+    // The new particles, routed and mapped; those LIGGGHTS deleted itself
+    // counted
+    const label nBefore = nGlobal_;
+    const label maxTagBefore = maxTag_;
     readParticles();
+    if (started_)
+    {
+        countVanished(nBefore, maxTagBefore);
+    }
     route();
     locate();
 

@@ -241,7 +241,7 @@ class DEM
         //  grain count, DEM step, checksum of the grains
         dictionary record_;
 
-        //- Largest tag seen so far (grains with larger tags are new)
+        //- Largest tag at the last coupling (larger tags are new grains)
         label maxTag_;
 
 
@@ -315,8 +315,8 @@ class DEM
         void checkResponseTime() const;
 
         //- Count the grains LIGGGHTS deleted itself (left its box) since
-        //  the last coupling
-        void countVanished();
+        //  the last coupling, from the count and largest tag then
+        void countVanished(const label nBefore, const label maxTagBefore);
 
 
 public:
@@ -375,7 +375,7 @@ public:
 
         //- Write the particles (VTK) and LIGGGHTS' restart: called when
         //  the fields are written
-        bool writeState();
+        void writeState();
 
         //- What the last write wrote, for the time's completion record
         virtual dictionary writeRecord() const;

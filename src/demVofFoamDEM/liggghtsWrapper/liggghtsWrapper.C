@@ -140,6 +140,14 @@ LAMMPS_NS::LAMMPS* asLmp(void* p)
     return static_cast<LAMMPS_NS::LAMMPS*>(p);
 }
 
+LAMMPS_NS::FixCfdCoupling* couplingFix(LAMMPS_NS::LAMMPS* lmp)
+{
+    return dynamic_cast<LAMMPS_NS::FixCfdCoupling*>
+    (
+        lmp->modify->find_fix_style_strict("couple/cfd", 0)
+    );
+}
+
 LAMMPS_NS::Fix* dragForceFix(LAMMPS_NS::LAMMPS* lmp)
 {
     return lmp->modify->find_fix_property
@@ -463,11 +471,7 @@ void Foam::liggghtsWrapper::deleteParticles(const labelList& tags)
 
 Foam::label Foam::liggghtsWrapper::quietCoupling()
 {
-    LAMMPS_NS::FixCfdCoupling* fix =
-        dynamic_cast<LAMMPS_NS::FixCfdCoupling*>
-        (
-            asLmp(lmp_)->modify->find_fix_style_strict("couple/cfd", 0)
-        );
+    LAMMPS_NS::FixCfdCoupling* fix = couplingFix(asLmp(lmp_));
     if (!fix)
     {
         return 0;
@@ -536,8 +540,7 @@ bool Foam::liggghtsWrapper::hasFluidForce() const
 
 bool Foam::liggghtsWrapper::hasCoupling() const
 {
-    return asLmp(lmp_)->modify->find_fix_style_strict("couple/cfd", 0)
-        != nullptr;
+    return couplingFix(asLmp(lmp_)) != nullptr;
 }
 
 
@@ -567,18 +570,6 @@ void Foam::liggghtsWrapper::localParticles
         d[i] = 2*atom->radius[i];
         rho[i] = atom->density[i];
     }
-}
-
-
-Foam::labelList Foam::liggghtsWrapper::localTags() const
-{
-    const LAMMPS_NS::Atom* atom = asLmp(lmp_)->atom;
-    labelList tag(atom->nlocal);
-    forAll(tag, i)
-    {
-        tag[i] = atom->tag[i];
-    }
-    return tag;
 }
 
 

@@ -192,9 +192,6 @@ public:
                 scalarField& rho
             ) const;
 
-            //- Tags of the local particles
-            labelList localTags() const;
-
             //- Set the fluid force on the local particles
             void setFluidForce(const vectorField& F);
 

@@ -24,6 +24,29 @@ License
 const Foam::word Foam::demVof::demVofTime::recordName("demVofFoam");
 
 
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+bool Foam::demVof::demVofTime::written(const fileName& timeDir)
+{
+    return isFile(timeDir/"uniform"/"time");
+}
+
+
+Foam::dictionary Foam::demVof::demVofTime::readRecord
+(
+    const fileName& timeDir
+)
+{
+    const fileName rec(timeDir/"uniform"/recordName);
+    if (!isFile(rec))
+    {
+        return dictionary();
+    }
+    IFstream is(rec);
+    return dictionary(is);
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::demVof::demVofTime::takePurge()
@@ -155,15 +178,16 @@ void Foam::demVof::demVofTime::checkStartTime(const bool accept)
 {
     const fileName dir(timePath());
 
-    if (!isFile(dir/"uniform"/"time"))
+    if (!written(dir))
     {
         // An initial state (set up by hand or by utilities): nothing to check
         return;
     }
 
-    const fileName rec(dir/"uniform"/recordName);
+    const fileName rec(recordPath());
+    const dictionary record(readRecord(dir));
 
-    if (!isFile(rec))
+    if (record.empty())
     {
         if (accept)
         {
@@ -198,9 +222,6 @@ void Foam::demVof::demVofTime::checkStartTime(const bool accept)
             << "    (A time written complete by another solver is accepted"
             << " with demVofFoam -acceptUnmarkedTime.)" << exit(FatalError);
     }
-
-    IFstream is(rec);
-    const dictionary record(is);
 
     if (!record.lookupOrDefault<bool>("complete", false))
     {

@@ -105,6 +105,15 @@ public:
     static const word recordName;
 
 
+    // Static Member Functions
+
+        //- Was the time directory written by a run (has uniform/time)?
+        static bool written(const fileName& timeDir);
+
+        //- The completion record of a time directory (empty if none)
+        static dictionary readRecord(const fileName& timeDir);
+
+
     // Constructors
 
         //- Construct as Time from the command line
