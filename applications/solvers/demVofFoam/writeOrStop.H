@@ -6,7 +6,14 @@
     const bool stop =
         returnReduce(label(demVofStopSignal), maxOp<label>());
 
-    if (stop || runTime.writeTime())
+    if (stop && !runTime.writeTime() && !solids.atCoupling())
+    {
+        // Between two couplings: the next step couples, and is written
+        Info<< nl << "Signal received: ending the coupling interval; the"
+            << " next step is written and the run stops" << nl << endl;
+        solids.endInterval();
+    }
+    else if (stop || runTime.writeTime())
     {
         runTime.beginWrite();
 

@@ -12,6 +12,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "DEM.H"
+
+#include <sstream>
 #include "fvMesh.H"
 #include "volFields.H"
 #include "checkKeywords.H"
@@ -722,6 +724,15 @@ void Foam::particleCouplings::DEM::pushFluidForce(const vectorField& F)
 
 void Foam::particleCouplings::DEM::writeState()
 {
+    if (!atCoupling())
+    {
+        WarningInFunction
+            << "Time " << mesh_.time().timeName() << " is written between"
+            << " two couplings (a write not planned at the start of the"
+            << " step): the grains written are those of the last coupling,"
+            << " " << stepsSinceCoupling_ << " CFD step(s) earlier; a"
+            << " restart from it is not the continuous run" << endl;
+    }
     writeParticles();
     writeRestart();
 }
@@ -822,6 +833,15 @@ void Foam::particleCouplings::DEM::writeRestart()
     record_.add("nParticles", dem_->nGlobal());
     record_.add("step", string(std::to_string(dem_->step())));
     record_.add("grains", string(grainsDigest()));
+    if (rampLeft_ > 0)
+    {
+        // The fluid's solid fraction is still on its way to the grains'
+        // (couplings every N > 1 steps): the time it has left
+        std::ostringstream os;
+        os.precision(17);
+        os << rampLeft_;
+        record_.add("rampLeft", string(os.str()));
+    }
     Pstream::scatter(record_);
 }
 
@@ -988,6 +1008,11 @@ Foam::particleCouplings::DEM::DEM
     timeOffset_(0),
     timeSinceCoupling_(0),
     stepsSinceCoupling_(0),
+    coupleNext_(true),
+    endNext_(false),
+    endThis_(false),
+    fractionTarget_(),
+    rampLeft_(0),
     started_(false),
     restarted_(false),
     impulseTime_(0),
@@ -1117,6 +1142,10 @@ Foam::particleCouplings::DEM::DEM
     if (restarted_)
     {
         checkRestarted(restart);
+        if (record_.found("rampLeft"))
+        {
+            rampLeft_ = std::stod(record_.get<string>("rampLeft"));
+        }
     }
 
     checkSetup();
@@ -1354,54 +1383,165 @@ Foam::scalar Foam::particleCouplings::DEM::constrainDeltaT
 }
 
 
+void Foam::particleCouplings::DEM::advanceDEM()
+{
+    // The fluid force of the interval (its mean over the interval) was
+    // handed over at its last step
+    const scalar dtDEM = dem_->timeStep();
+    const scalar n = timeSinceCoupling_/dtDEM;
+    const label nSteps = label(std::round(n));
+
+    if (nSteps < 1 || mag(n - nSteps) > 1e-6*n)
+    {
+        FatalErrorInFunction
+            << "The CFD time since the last coupling, "
+            << timeSinceCoupling_ << " s, is not a whole number of DEM"
+            << " steps of " << dtDEM << " s (" << n << ")." << nl
+            << "    With DEM the time step must stay a multiple of the"
+            << " DEM time step: use 'adjustTimeStep yes' (demVofFoam"
+            << " then chooses it), or a fixed deltaT = n x " << dtDEM
+            << exit(FatalError);
+    }
+
+    dem_->advance(nSteps);
+
+    const scalar drift = dem_->time() - timeOffset_ - mesh_.time().value();
+    if (mag(drift) > 1e-6*dtDEM*nSteps + 1e-12)
+    {
+        FatalErrorInFunction
+            << "LIGGGHTS time " << dem_->time() << " s and CFD time "
+            << mesh_.time().value() << " s (offset " << timeOffset_
+            << " s at the start) have drifted apart by " << drift
+            << " s: does the DEM input run steps of its own?"
+            << exit(FatalError);
+    }
+
+    timeSinceCoupling_ = 0;
+    stepsSinceCoupling_ = 0;
+}
+
+
+void Foam::particleCouplings::DEM::ramp(volScalarField& particleFraction)
+{
+    const scalar dt = mesh_.time().deltaTValue();
+
+    if (rampLeft_ > 0)
+    {
+        // The change spread over the ramp's time in proportion to each
+        // step's length: d(eps)/dt the same in every step of it.  Only
+        // durations: a restart (whose time is read as its name) repeats
+        // it to the bit
+        scalarField& sp = particleFraction.primitiveFieldRef();
+        if (dt < rampLeft_*(1 - 1e-9))
+        {
+            sp += (fractionTarget_ - sp)*(dt/rampLeft_);
+            rampLeft_ -= dt;
+        }
+        else
+        {
+            sp = fractionTarget_;
+            rampLeft_ = 0;
+        }
+        particleFraction.correctBoundaryConditions();
+    }
+}
+
+
+void Foam::particleCouplings::DEM::handOver()
+{
+    if (impulseTime_ > 0)
+    {
+        F_ = impulse_/impulseTime_;
+        impulse_ = Zero;
+        impulseTime_ = 0;
+        pushFluidForce(F_);
+    }
+    coupleNext_ = true;
+    endThis_ = false;
+}
+
+
+bool Foam::particleCouplings::DEM::atCoupling() const
+{
+    return !started_ || (coupleNext_ && stepsSinceCoupling_ == 0);
+}
+
+
+bool Foam::particleCouplings::DEM::readFraction
+(
+    volScalarField& particleFraction
+) const
+{
+    // From a written time: the solid fraction the fluid saw then, which
+    // lags the grains' by up to an interval (the ramp continues from it)
+    IOobject io
+    (
+        particleFraction.name(),
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!restarted_ || !io.typeHeaderOk<volScalarField>(true))
+    {
+        return false;
+    }
+
+    const volScalarField written(io, mesh_);
+    particleFraction.primitiveFieldRef() = written.primitiveField();
+    particleFraction.correctBoundaryConditions();
+    Info<< "DEM: the fluid's particle solid fraction of time "
+        << mesh_.time().timeName() << " read (couplings every "
+        << couplingInterval_ << " steps: it lags the grains')" << endl;
+    return true;
+}
+
+
+void Foam::particleCouplings::DEM::endInterval()
+{
+    handOver();
+    endNext_ = true;
+}
+
+
 void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
 {
     clockTime timer;
+
+    // A write time couples at once, so that the grains and the force
+    // written are of that time (the fluid's solid fraction is written as
+    // it is, and read back by a restart)
+    const bool end = endNext_ || mesh_.time().writeTime();
+    const bool first = !started_;
+    scalar span = 0;
 
     if (started_)
     {
         timeSinceCoupling_ += mesh_.time().deltaTValue();
         ++stepsSinceCoupling_;
 
-        if (stepsSinceCoupling_ < couplingInterval_)
+        if (!coupleNext_ && !end)
         {
-            // Between couplings the particles stay where they are
+            // Between couplings the particles stay where they are; the
+            // fluid's solid fraction moves on towards theirs
+            ramp(particleFraction);
             return;
         }
-
-        // The fluid force of the interval: its mean over the interval
-        const scalar dtDEM = dem_->timeStep();
-        const scalar n = timeSinceCoupling_/dtDEM;
-        const label nSteps = label(std::round(n));
-
-        if (nSteps < 1 || mag(n - nSteps) > 1e-6*n)
+        if (!coupleNext_)
         {
-            FatalErrorInFunction
-                << "The CFD time since the last coupling, "
-                << timeSinceCoupling_ << " s, is not a whole number of DEM"
-                << " steps of " << dtDEM << " s (" << n << ")." << nl
-                << "    With DEM the time step must stay a multiple of the"
-                << " DEM time step: use 'adjustTimeStep yes' (demVofFoam"
-                << " then chooses it), or a fixed deltaT = n x " << dtDEM
-                << exit(FatalError);
+            handOver();
         }
 
-        dem_->advance(nSteps);
-
-        const scalar drift =
-            dem_->time() - timeOffset_ - mesh_.time().value();
-        if (mag(drift) > 1e-6*dtDEM*nSteps + 1e-12)
-        {
-            FatalErrorInFunction
-                << "LIGGGHTS time " << dem_->time() << " s and CFD time "
-                << mesh_.time().value() << " s (offset " << timeOffset_
-                << " s at the start) have drifted apart by " << drift
-                << " s: does the DEM input run steps of its own?"
-                << exit(FatalError);
-        }
-
-        timeSinceCoupling_ = 0;
-        stepsSinceCoupling_ = 0;
+        span = timeSinceCoupling_;
+        advanceDEM();
+        coupleNext_ = false;
+        endNext_ = false;
+        endThis_ = end;
+    }
+    else
+    {
+        endThis_ = false;
     }
 
     timeDEM_ = timer.timeIncrement();
@@ -1430,8 +1570,11 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     }
     started_ = true;
 
-    scalarField& sp = particleFraction.primitiveFieldRef();
-    sp = 0;
+    // The particles' solid fraction.  With couplings every N > 1 steps
+    // the fluid's reaches it in N equal parts (a change of eps spread over
+    // as many steps as it took, not put into one step as an N-fold
+    // d(eps)/dt): it lags the grains' by up to an interval
+    scalarField sp(mesh_.nCells(), Zero);
     const scalarField& Vc = mesh_.V();
     forAll(rCells_, j)
     {
@@ -1442,7 +1585,20 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
             sp[cells[k]] += rV_[j]*w[k]/Vc[cells[k]];
         }
     }
-    particleFraction.correctBoundaryConditions();
+
+    if (couplingInterval_ == 1 || (first && !readFraction(particleFraction)))
+    {
+        particleFraction.primitiveFieldRef() = sp;
+        particleFraction.correctBoundaryConditions();
+    }
+    else if (!first)
+    {
+        // From the start of this step, over the time the change took and
+        // what the last ramp had left (a coupling sooner than planned)
+        fractionTarget_.transfer(sp);
+        rampLeft_ += span;
+        ramp(particleFraction);
+    }
 
     K_.setSize(tag_.size(), Zero);
     F_.setSize(tag_.size(), Zero);
@@ -1574,11 +1730,18 @@ void Foam::particleCouplings::DEM::afterFluidSolve
     vectorField reaction(tag_.size(), Zero);
     const particleForce::state s
     {
-        tag_, V_, Up_, Uf_, gradp_, rhoF_, mesh_.time().deltaTValue()
+        tag_, V_, Up_, Uf_, gradp_, rhoF_, rhoP_, fluid.g,
+        mesh_.time().deltaTValue()
     };
-    for (particleForce& f : forces_)
+    for (const bool last : {false, true})
     {
-        f.add(s, F, reaction);
+        for (particleForce& f : forces_)
+        {
+            if (f.afterOthers() == last)
+            {
+                f.add(s, F, reaction);
+            }
+        }
     }
     forAll(found_, i)
     {
@@ -1594,12 +1757,14 @@ void Foam::particleCouplings::DEM::afterFluidSolve
     if (runTime.timeIndex() == runTime.startTimeIndex())
     {
         // Before the first step: the forces of the starting state, unless
-        // LIGGGHTS restarted with the forces it had then
+        // LIGGGHTS restarted with the forces it had then; the first step
+        // couples
         F_ = F;
         if (!restarted_)
         {
             pushFluidForce(F_);
         }
+        coupleNext_ = true;
     }
     else
     {
@@ -1608,12 +1773,9 @@ void Foam::particleCouplings::DEM::afterFluidSolve
         impulse_ += dt*F;
         impulseTime_ += dt;
 
-        if (stepsSinceCoupling_ + 1 >= couplingInterval_)
+        if (stepsSinceCoupling_ + 1 >= couplingInterval_ || endThis_)
         {
-            F_ = impulse_/impulseTime_;
-            impulse_ = Zero;
-            impulseTime_ = 0;
-            pushFluidForce(F_);
+            handOver();
         }
     }
 

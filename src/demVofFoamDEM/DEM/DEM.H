@@ -144,6 +144,24 @@ class DEM
             //- CFD steps since the last coupling
             label stepsSinceCoupling_;
 
+            //- Couple at the next step (the force was handed over)
+            bool coupleNext_;
+
+            //- End the interval at the next step (endInterval)
+            bool endNext_;
+
+            //- This step ends an interval at once: it coupled and hands
+            //  the force over at its end (write times)
+            bool endThis_;
+
+            //- The particles' solid fraction at the last coupling, which
+            //  the fluid's reaches at a constant rate over the time the
+            //  change took
+            scalarField fractionTarget_;
+
+            //- The time left until the fluid's solid fraction reaches it
+            scalar rampLeft_;
+
             //- Has the first mapping been done?
             bool started_;
 
@@ -286,6 +304,21 @@ class DEM
         //- Remove from LIGGGHTS the particles outside the fluid mesh
         void removeLost();
 
+        //- Advance LIGGGHTS over the steps since the last coupling
+        void advanceDEM();
+
+        //- The fluid's particle solid fraction one step further towards
+        //  the particles' at the last coupling
+        void ramp(volScalarField& particleFraction);
+
+        //- Read the fluid's particle solid fraction of the start time (a
+        //  restart with couplings every N > 1 steps); false if none
+        bool readFraction(volScalarField& particleFraction) const;
+
+        //- Hand over the mean fluid force since the last hand-over; the
+        //  next step couples
+        void handOver();
+
         //- Write the particles as VTK
         void writeParticles() const;
 
@@ -372,6 +405,14 @@ public:
             const volScalarField& Ksl,
             const volVectorField& KslUp
         );
+
+        //- Are the grains, the force handed to them and the fluid's solid
+        //  fraction all of the current time (a state a restart continues)?
+        virtual bool atCoupling() const;
+
+        //- End the coupling interval: the force so far is handed over
+        //  and the next step couples
+        virtual void endInterval();
 
         //- Write the particles (VTK) and LIGGGHTS' restart: called when
         //  the fields are written

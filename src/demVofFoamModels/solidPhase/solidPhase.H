@@ -250,6 +250,19 @@ public:
                 return particles_->writeRecord();
             }
 
+            //- Is the solid's state entirely of the current time (a write
+            //  now is continued exactly)?
+            bool atCoupling() const
+            {
+                return particles_->atCoupling();
+            }
+
+            //- Make the next step end in such a state
+            void endInterval()
+            {
+                particles_->endInterval();
+            }
+
             //- Move the solid to the current time level (after ++runTime)
             void advance();
 

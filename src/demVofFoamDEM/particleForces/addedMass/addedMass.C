@@ -33,8 +33,7 @@ Foam::particleForces::addedMass::addedMass(const dictionary& dict)
 :
     particleForce(dict),
     Cam_(demVof::readBounded(dict, "Cam", 0.5, 0, 10, true, true)),
-    Uf0_(),
-    Up0_()
+    history_()
 {
     demVof::checkKeywords(dict, wordList({"Cam"}));
 }
@@ -49,31 +48,50 @@ void Foam::particleForces::addedMass::add
     vectorField& reaction
 )
 {
-    Map<vector> Uf(2*s.tag.size());
-    Map<vector> Up(2*s.tag.size());
+    Map<history> next(2*s.tag.size());
 
     forAll(s.tag, i)
     {
-        const label t = s.tag[i];
-        Uf.insert(t, s.Uf[i]);
-        Up.insert(t, s.Up[i]);
+        const scalar mp = s.rhoP[i]*s.volume[i];
+        const scalar ma = Cam_*s.rhoF[i]*s.volume[i];
 
-        const auto uf0 = Uf0_.cfind(t);
-        const auto up0 = Up0_.cfind(t);
+        // The other fluid forces (added before this one) and gravity
+        const vector Fo = F[i] + mp*s.g;
 
-        if (uf0.found() && up0.found() && s.deltaT > 0)
+        history h{s.Uf[i], s.Up[i], -Fo, Zero, 0};
+        vector DUfDt(Zero);
+
+        const auto last = history_.cfind(s.tag[i]);
+        if (last.found() && s.deltaT > 0)
         {
-            const vector f =
-                Cam_*s.rhoF[i]*s.volume[i]
-               *((s.Uf[i] - *uf0) - (s.Up[i] - *up0))/s.deltaT;
+            h = *last;
+            DUfDt = (s.Uf[i] - h.Uf)/s.deltaT;
+            h.Uf = s.Uf[i];
 
-            F[i] += f;
-            reaction[i] += f;
+            if (s.Up[i] != h.Up && h.time > 0)
+            {
+                // LIGGGHTS moved the grain: what the contacts did over
+                // the interval, from its change of velocity
+                h.Fc = mp*(s.Up[i] - h.Up)/h.time - h.impulse/h.time;
+                h.Up = s.Up[i];
+                h.impulse = Zero;
+                h.time = 0;
+            }
         }
+
+        // The grain's acceleration with the added mass on its inertia
+        const vector ap = (Fo + h.Fc + ma*DUfDt)/(mp + ma);
+        const vector f = ma*(DUfDt - ap);
+
+        F[i] += f;
+        reaction[i] += f;
+
+        h.impulse += s.deltaT*(Fo + f);
+        h.time += s.deltaT;
+        next.insert(s.tag[i], h);
     }
 
-    Uf0_.transfer(Uf);
-    Up0_.transfer(Up);
+    history_.transfer(next);
 }
 
 

@@ -59,6 +59,8 @@ public:
         const vectorField& Uf;
         const vectorField& gradp;
         const scalarField& rhoF;
+        const scalarField& rhoP;
+        const vector g;
         const scalar deltaT;
     };
 
@@ -116,6 +118,13 @@ public:
 
 
     // Member Functions
+
+        //- Does the force depend on the others (drag, pressure gradient:
+        //  those added before it)?  Such forces are added last
+        virtual bool afterOthers() const
+        {
+            return false;
+        }
 
         //- Add the force on each particle to F, and what the fluid must
         //  receive back explicitly to reaction

@@ -155,6 +155,17 @@ public:
         )
         {}
 
+        //- Is the coupling's state entirely of the current time, so that
+        //  a write now is continued exactly by a restart?
+        virtual bool atCoupling() const
+        {
+            return true;
+        }
+
+        //- Make the next step end in such a state (see atCoupling)
+        virtual void endInterval()
+        {}
+
         //- What the coupling wrote with the fields at this write time,
         //  for the time's completion record (empty: nothing)
         virtual dictionary writeRecord() const
