@@ -12,8 +12,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "DEM.H"
-
-#include <sstream>
 #include "fvMesh.H"
 #include "volFields.H"
 #include "checkKeywords.H"
@@ -26,8 +24,10 @@ License
 #include "HashSet.H"
 #include "addToRunTimeSelectionTable.H"
 #include "demVofTime.H"
+#include "functionObject.H"
 #include "SHA1.H"
 #include <fstream>
+#include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -703,11 +703,57 @@ void Foam::particleCouplings::DEM::removeLost()
     {
         return;
     }
+    const int64_t step = dem_->step();
     dem_->deleteParticles(ids);
 
     nRemoved_ += n;
+    writeRemoved(step, ids);
     Info<< "DEM: removed " << n << " particles that left the fluid mesh ("
         << nRemoved_ << " so far)" << endl;
+}
+
+
+void Foam::particleCouplings::DEM::writeRemoved
+(
+    const int64_t step,
+    const labelList& tags
+)
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const Time& runTime = mesh_.time();
+    if (!removedFile_.valid())
+    {
+        // postProcessing/DEM/<start time>/, as a function object's output
+        const fileName dir
+        (
+            runTime.globalPath()/functionObject::outputPrefix/"DEM"
+           /runTime.timeName(runTime.startTime().value())
+        );
+        mkDir(dir);
+        removedFile_.reset(new OFstream(dir/"removedParticles.dat"));
+        *removedFile_
+            << "# Grains removed after they left the fluid mesh" << nl
+            << "# Time\tDEM step\tcount\ttags" << endl;
+    }
+
+    OFstream& os = *removedFile_;
+    os  << runTime.timeName() << tab << step << tab << tags.size() << tab;
+    forAll(tags, i)
+    {
+        os  << (i ? " " : "") << tags[i];
+    }
+    os  << endl;
+
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Could not write " << os.name() << " (a full disk, a quota?)"
+            << exit(FatalError);
+    }
 }
 
 

@@ -76,6 +76,7 @@ SourceFiles
 #include "PtrList.H"
 #include "Map.H"
 #include "clockTime.H"
+#include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -254,6 +255,10 @@ class DEM
         //- Writes the particle state with the fields
         autoPtr<regIOobject> writer_;
 
+        //- postProcessing/DEM/<start time>/removedParticles.dat (master,
+        //  opened at the first removal)
+        autoPtr<OFstream> removedFile_;
+
         //- What the last write of the state wrote (for the completion
         //  record of the time): restart file, its size and checksum,
         //  grain count, DEM step, checksum of the grains
@@ -303,6 +308,10 @@ class DEM
 
         //- Remove from LIGGGHTS the particles outside the fluid mesh
         void removeLost();
+
+        //- Add a line (time, DEM step, count, tags) to the file of the
+        //  grains removed
+        void writeRemoved(const int64_t step, const labelList& tags);
 
         //- Advance LIGGGHTS over the steps since the last coupling
         void advanceDEM();
