@@ -3,6 +3,8 @@ fluid; the Wen-Yu branch of the default drag against its correlation; a
 fluid force held longer than twice a grain's response time is refused.
 """
 
+import re
+
 import numpy as np
 import pytest
 
@@ -62,6 +64,131 @@ def test_fluid_moves_with_a_strongly_coupled_bed(draggedBed):
     assert inside.sum() >= 20
     assert np.abs(U[inside, 0] - V_BED).max() < 0.01 * V_BED
     assert np.abs(U[inside, 2]).max() < 0.01 * V_BED
+
+
+# ------------------------------------------------------------ displacement
+
+V_SINK = 0.05   # downward bed velocity [m/s]
+S_SINK = 0.5    # its solid fraction
+
+
+@pytest.fixture(scope="module")
+def sinkingBed(workdir):
+    """A frozen bed of 1 mm grains (solid fraction 0.5) across the whole
+    width of the closed 2D tank, 8 cm thick, sinking at 5 cm/s through the
+    water for 0.1 s; the face porosity of the paper's choice (min) written
+    with the fields."""
+    case = foam.Case.copy(foam.CASES / "tank", workdir / "sinkingBed")
+    case.run("blockMesh")
+    case.run("setFields")
+    case.foam_dict("system/controlDict", "endTime", 0.1)
+    case.foam_dict("system/controlDict", "writeInterval", 0.1)
+    case.foam_dict("system/controlDict", "functions",
+                   "{ faces { type writeObjects; libs"
+                   " (\"libutilityFunctionObjects.so\"); objects (epsf);"
+                   " writeOption anyWrite; writeControl writeTime; } }")
+    coupling_properties(case.path / "constant" / "couplingProperties", """
+particles   frozenBed;
+
+frozenBed
+{
+    diameter    1e-3;
+    velocity    (0 0 %g);
+    regions
+    (
+        bed
+        {
+            min             (-1 -1 0.08);
+            max             (1 1 0.16);
+            solidFraction   %g;
+        }
+    );
+}
+
+faceVoidFraction
+{
+    type        min;
+}
+
+drag
+{
+    type        ErgunWenYu;
+}
+""" % (-V_SINK, S_SINK))
+    case.run("demVofFoam")
+    return case
+
+
+def test_sinking_bed_displaces_the_water_through_itself(sinkingBed):
+    """Continuity with moving solid: below a bed that spans the tank
+    nothing can go anywhere, so through a horizontal plane cutting the bed
+    the water rises at the rate the solid below it grows, s V A, and
+    through a plane above or below the bed nothing flows.  Every
+    horizontal face: to 1e-3 of s V A (3e-4 measured: the solver
+    tolerances).  Without d(eps)/dt in the pressure
+    equation the flux is divergence-free: zero everywhere."""
+    case = sinkingBed
+    phi = case.field("phi", "0.1")
+    own, nei = read_owner_neighbour(case)
+    C = case.cell_centres("0")
+    horizontal = np.abs(C[nei, 2] - C[own, 2]) > 0.01
+    zf = 0.5 * (C[own, 2] + C[nei, 2])[horizontal]
+    area = 0.02 * 0.02
+    bottom, top = 0.08 - V_SINK * 0.1, 0.16 - V_SINK * 0.1
+    expected = np.where((zf > bottom) & (zf < top),
+                        S_SINK * V_SINK * area, 0.0)
+    assert (expected > 0).sum() == 4 * 25
+    assert np.abs(phi[horizontal] - expected).max() \
+        < 1e-3 * S_SINK * V_SINK * area
+
+
+@pytest.mark.xfail(strict=True, reason="known defect: the cell velocity "
+                   "next to a jump of the drag (a bed's edge) is not the "
+                   "one the face fluxes carry (see the closing note of the "
+                   "session, 2026-12-15)")
+def test_sinking_bed_cell_velocity(sinkingBed):
+    """The interstitial velocity of the cells: s V / (1 - s) = 5 cm/s
+    upward in the bed, at rest below it, within 2 %.  Measured: the face
+    fluxes are exact (above), but the cell velocities are 2.8-4.9 cm/s in
+    the bed and +-2.5-4.5 cm/s (alternating) in the clear water below it:
+    the explicit drag of the bed's edge cells, interpolated to their faces
+    in flux(HbyA), leaks into the neighbours' reconstructed velocity, and
+    the ddt term carries it on.  Neither a velocity-correction
+    reconstruction nor dropping ddtCorr removes it."""
+    case = sinkingBed
+    sp = case.field("particleFraction", "0.1")
+    U = case.field("U", "0.1")
+    C = case.cell_centres("0")
+    inside = sp > S_SINK - 1e-9
+    below = C[:, 2] < 0.06
+    expected = S_SINK * V_SINK / (1 - S_SINK)
+    assert np.abs(U[inside, 2] - expected).max() < 0.02 * expected
+    assert np.abs(U[below, 2]).max() < 0.02 * expected
+
+
+def read_owner_neighbour(case):
+    faces = {}
+    for name in ("owner", "neighbour"):
+        text = (case.path / "constant" / "polyMesh" / name).read_text()
+        m = re.search(r"\n(\d+)\s*\(", text[text.index("}") + 1:])
+        body = text[text.index("}") + 1:][m.end():]
+        faces[name] = np.array(body.split(")", 1)[0].split(), int)
+    n = faces["neighbour"].size
+    return faces["owner"][:n], faces["neighbour"]
+
+
+def test_min_face_porosity_is_the_smaller_of_the_two_cells(sinkingBed):
+    """faceVoidFraction min: every internal face's porosity is the smaller
+    void fraction of its two cells, to round-off (the bed's edges have
+    faces between eps 0.5 and 1 and partly covered cells between)."""
+    case = sinkingBed
+    eps = case.field("voidFraction", "0.1")
+    epsf = case.field("epsf", "0.1")
+    own, nei = read_owner_neighbour(case)
+    assert epsf.size == own.size
+    expected = np.minimum(eps[own], eps[nei])
+    assert np.ptp(expected) > 0.4
+    assert np.abs(epsf - expected).max() < 1e-12
 
 
 def fine_grain(workdir, name, interval):
