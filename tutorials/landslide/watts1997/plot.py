@@ -5,6 +5,8 @@ elevation.png     surface elevation at x = 24.2 and 182.7 cm (min faces)
 faces.png         the same for the three face porosities (the paper's
                   figure 3), when runs/donor and runs/average exist
 bodyFitted.png    porosity slope against the body-fitted mesh, if run
+sensitivity.png   kernel R = 3 d and blended drag against the default,
+                  when runs/kernel3d and runs/blended exist (-sensitivity)
 liquidVolume.png  sum(eps alpha V) over time
 snapshots.png     grains and free surface in the mid-plane (figure 4)
 summary.txt       the numbers the README quotes
@@ -94,6 +96,15 @@ def main():
                  ("body-fitted mesh", runs / "bodyFitted", "r--")],
                 here / "bodyFitted.png", "Porosity slope and body-fitted mesh")
 
+    variants = [(f, runs / f) for f in ("kernel3d", "blended")
+                if (runs / f / "postProcessing").is_dir()]
+    if variants:
+        compare([("default: kernel R = d, Ergun / Wen-Yu switch", here, "k-"),
+                 ("kernel R = 3 d", runs / "kernel3d", "b--"),
+                 ("blendedErgunWenYu", runs / "blended", "r-.")],
+                here / "sensitivity.png", "Sensitivity to the void fraction"
+                " kernel and the drag law")
+
     demvofplot.plot_liquid_volume(here, here / "liquidVolume.png")
 
     t, _ = series(here)
@@ -103,7 +114,8 @@ def main():
                          zoom=(0.0, 1.0))
 
     text = summary(here)
-    for name, case in faces + [("bodyFitted", runs / "bodyFitted")]:
+    for name, case in faces + variants + [("bodyFitted",
+                                           runs / "bodyFitted")]:
         if (case / "postProcessing").is_dir():
             text += ["[%s] " % name + l for l in summary(case)]
     (here / "summary.txt").write_text("\n".join(text) + "\n")
