@@ -25,6 +25,7 @@ License
 #include "addToRunTimeSelectionTable.H"
 #include "demVofTime.H"
 #include "functionObject.H"
+#include "uniformDimensionedFields.H"
 #include "SHA1.H"
 #include <fstream>
 #include <sstream>
@@ -713,6 +714,38 @@ void Foam::particleCouplings::DEM::removeLost()
 }
 
 
+Foam::autoPtr<Foam::OFstream> Foam::particleCouplings::DEM::openData
+(
+    const word& name,
+    const string& header
+) const
+{
+    // postProcessing/DEM/<start time>/, as a function object's output
+    const Time& runTime = mesh_.time();
+    const fileName dir
+    (
+        runTime.globalPath()/functionObject::outputPrefix/"DEM"
+       /runTime.timeName(runTime.startTime().value())
+    );
+    mkDir(dir);
+    autoPtr<OFstream> os(new OFstream(dir/name));
+    os->precision(12);
+    *os << header.c_str() << endl;
+    return os;
+}
+
+
+void Foam::particleCouplings::DEM::checkData(const OFstream& os)
+{
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Could not write " << os.name() << " (a full disk, a quota?)"
+            << exit(FatalError);
+    }
+}
+
+
 void Foam::particleCouplings::DEM::writeRemoved
 (
     const int64_t step,
@@ -723,37 +756,93 @@ void Foam::particleCouplings::DEM::writeRemoved
     {
         return;
     }
-
-    const Time& runTime = mesh_.time();
     if (!removedFile_.valid())
     {
-        // postProcessing/DEM/<start time>/, as a function object's output
-        const fileName dir
+        removedFile_ = openData
         (
-            runTime.globalPath()/functionObject::outputPrefix/"DEM"
-           /runTime.timeName(runTime.startTime().value())
+            "removedParticles.dat",
+            "# Grains removed after they left the fluid mesh\n"
+            "# Time\tDEM step\tcount\ttags"
         );
-        mkDir(dir);
-        removedFile_.reset(new OFstream(dir/"removedParticles.dat"));
-        *removedFile_
-            << "# Grains removed after they left the fluid mesh" << nl
-            << "# Time\tDEM step\tcount\ttags" << endl;
     }
 
     OFstream& os = *removedFile_;
-    os  << runTime.timeName() << tab << step << tab << tags.size() << tab;
+    os  << mesh_.time().timeName() << tab << step << tab << tags.size()
+        << tab;
     forAll(tags, i)
     {
         os  << (i ? " " : "") << tags[i];
     }
     os  << endl;
+    checkData(os);
+}
 
-    if (!os.good())
+
+Foam::particleCouplings::DEM::grainMomentum
+Foam::particleCouplings::DEM::momentum() const
+{
+    vector P(Zero);
+    scalar M = 0;
+    forAll(V_, i)
     {
-        FatalErrorInFunction
-            << "Could not write " << os.name() << " (a full disk, a quota?)"
-            << exit(FatalError);
+        const scalar m = rhoP_[i]*V_[i];
+        P += m*Up_[i];
+        M += m;
     }
+    return
+    {
+        returnReduce(P, sumOp<vector>()),
+        returnReduce(M, sumOp<scalar>()),
+        nGlobal_
+    };
+}
+
+
+void Foam::particleCouplings::DEM::writeBudget
+(
+    const grainMomentum& before,
+    const vector& Ffluid,
+    const scalar T
+)
+{
+    // What LIGGGHTS did over the run against what it was given: the
+    // grains' change of momentum (their velocities before and after)
+    // less the impulse of the fluid force held over the run (the force is
+    // constant over it: the wrapper corrects the last step's force when
+    // it hands a new one over) and of gravity (constant/g).  The rest is
+    // what walls did (grain-grain contacts cancel).
+    const grainMomentum after(momentum());
+    const objectRegistry& db =
+        mesh_.foundObject<uniformDimensionedVectorField>("g")
+      ? static_cast<const objectRegistry&>(mesh_)
+      : static_cast<const objectRegistry&>(mesh_.time());
+    const vector g(db.lookupObject<uniformDimensionedVectorField>("g").value());
+    const vector dP(after.P - before.P);
+    const vector Ifluid(T*Ffluid);
+    const vector Igravity(T*before.M*g);
+    const vector rest(dP - Ifluid - Igravity);
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+    if (!budgetFile_.valid())
+    {
+        budgetFile_ = openData
+        (
+            "momentum.dat",
+            "# Momentum of the grains over each DEM run [N s]: change dP,"
+            " impulse of the fluid force and of gravity, the rest (walls;"
+            " 0 without wall contacts)\n"
+            "# Time\tgrains before\tafter\tP\tdP\tI_fluid\tI_gravity"
+            "\trest"
+        );
+    }
+    OFstream& os = *budgetFile_;
+    os  << mesh_.time().timeName() << tab << before.n << tab << after.n
+        << tab << after.P << tab << dP << tab << Ifluid << tab << Igravity
+        << tab << rest << endl;
+    checkData(os);
 }
 
 
@@ -1561,6 +1650,8 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     const bool end = endNext_ || mesh_.time().writeTime();
     const bool first = !started_;
     scalar span = 0;
+    grainMomentum before{Zero, 0, 0};
+    vector Fheld(Zero);
 
     if (started_)
     {
@@ -1580,6 +1671,8 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
         }
 
         span = timeSinceCoupling_;
+        before = momentum();
+        Fheld = returnReduce(dem_->fluidForceSum(), sumOp<vector>());
         advanceDEM();
         coupleNext_ = false;
         endNext_ = false;
@@ -1600,6 +1693,7 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     readParticles();
     if (started_)
     {
+        writeBudget(before, Fheld, span);
         countVanished(nBefore, maxTagBefore);
     }
     route();

@@ -259,6 +259,20 @@ class DEM
         //  opened at the first removal)
         autoPtr<OFstream> removedFile_;
 
+        //- postProcessing/DEM/<start time>/momentum.dat (master)
+        autoPtr<OFstream> budgetFile_;
+
+
+    // Private Classes
+
+        //- The grains' momentum, mass and count (global)
+        struct grainMomentum
+        {
+            vector P;
+            scalar M;
+            label n;
+        };
+
         //- What the last write of the state wrote (for the completion
         //  record of the time): restart file, its size and checksum,
         //  grain count, DEM step, checksum of the grains
@@ -309,9 +323,31 @@ class DEM
         //- Remove from LIGGGHTS the particles outside the fluid mesh
         void removeLost();
 
+        //- A data file postProcessing/DEM/<start time>/<name> (master)
+        autoPtr<OFstream> openData
+        (
+            const word& name,
+            const string& header
+        ) const;
+
+        //- Stop if a data file could not be written
+        static void checkData(const OFstream& os);
+
         //- Add a line (time, DEM step, count, tags) to the file of the
         //  grains removed
         void writeRemoved(const int64_t step, const labelList& tags);
+
+        //- The grains' momentum and mass (of the last mapping)
+        grainMomentum momentum() const;
+
+        //- Add a line to the grains' momentum budget of the DEM run just
+        //  done (T long, with the fluid force Ffluid held, summed)
+        void writeBudget
+        (
+            const grainMomentum& before,
+            const vector& Ffluid,
+            const scalar T
+        );
 
         //- Advance LIGGGHTS over the steps since the last coupling
         void advanceDEM();

@@ -573,6 +573,23 @@ void Foam::liggghtsWrapper::localParticles
 }
 
 
+Foam::vector Foam::liggghtsWrapper::fluidForceSum() const
+{
+    LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
+    LAMMPS_NS::Fix* fix = dragForceFix(lmp);
+    vector sum(Zero);
+    if (fix)
+    {
+        double** dragforce = fix->array_atom;
+        for (int i = 0; i < lmp->atom->nlocal; ++i)
+        {
+            sum += vector(dragforce[i][0], dragforce[i][1], dragforce[i][2]);
+        }
+    }
+    return sum;
+}
+
+
 void Foam::liggghtsWrapper::setFluidForce(const vectorField& F)
 {
     LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);

@@ -157,6 +157,9 @@ public:
             //- DEM step count
             int64_t step() const;
 
+            //- Sum of the fluid force LIGGGHTS holds for this rank's atoms
+            vector fluidForceSum() const;
+
             //- DEM time [s]
             scalar time() const;
 
