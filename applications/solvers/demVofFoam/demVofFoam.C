@@ -84,7 +84,7 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "initContinuityErrs.H"
     #include "createFields.H"
-    #include "createAlphaFluxes.H"
+    #include "VoF/createAlphaFluxes.H"   // interFoam's, from $FOAM_SOLVERS
     #include "checkSchemes.H"
 
     turbulence->validate();

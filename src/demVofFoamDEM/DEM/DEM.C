@@ -798,12 +798,7 @@ Foam::particleCouplings::DEM::momentum() const
 }
 
 
-void Foam::particleCouplings::DEM::writeBudget
-(
-    const grainMomentum& before,
-    const vector& Ffluid,
-    const scalar T
-)
+void Foam::particleCouplings::DEM::writeBudget()
 {
     // What LIGGGHTS did over the run against what it was given: the
     // grains' change of momentum (their velocities before and after)
@@ -817,9 +812,10 @@ void Foam::particleCouplings::DEM::writeBudget
       ? static_cast<const objectRegistry&>(mesh_)
       : static_cast<const objectRegistry&>(mesh_.time());
     const vector g(db.lookupObject<uniformDimensionedVectorField>("g").value());
+    const grainMomentum& before = lastRun_.before;
     const vector dP(after.P - before.P);
-    const vector Ifluid(T*Ffluid);
-    const vector Igravity(T*before.M*g);
+    const vector Ifluid(lastRun_.T*lastRun_.Ffluid);
+    const vector Igravity(lastRun_.T*before.M*g);
     const vector rest(dP - Ifluid - Igravity);
 
     if (!Pstream::master())
@@ -1148,6 +1144,7 @@ Foam::particleCouplings::DEM::DEM
     endThis_(false),
     fractionTarget_(),
     rampLeft_(0),
+    lastRun_{{Zero, 0, 0}, Zero, 0},
     started_(false),
     restarted_(false),
     impulseTime_(0),
@@ -1538,6 +1535,15 @@ void Foam::particleCouplings::DEM::advanceDEM()
             << exit(FatalError);
     }
 
+    // For the momentum budget: the grains before, the force LIGGGHTS
+    // holds, the run's length
+    lastRun_ =
+    {
+        momentum(),
+        returnReduce(dem_->fluidForceSum(), sumOp<vector>()),
+        timeSinceCoupling_
+    };
+
     dem_->advance(nSteps);
 
     const scalar drift = dem_->time() - timeOffset_ - mesh_.time().value();
@@ -1640,6 +1646,51 @@ void Foam::particleCouplings::DEM::endInterval()
 }
 
 
+Foam::tmp<Foam::scalarField>
+Foam::particleCouplings::DEM::mappedFraction() const
+{
+    tmp<scalarField> tsp(new scalarField(mesh_.nCells(), Zero));
+    scalarField& sp = tsp.ref();
+    const scalarField& Vc = mesh_.V();
+    forAll(rCells_, j)
+    {
+        const labelList& cells = rCells_[j];
+        const scalarList& w = rWeights_[j];
+        forAll(cells, k)
+        {
+            sp[cells[k]] += rV_[j]*w[k]/Vc[cells[k]];
+        }
+    }
+    return tsp;
+}
+
+
+void Foam::particleCouplings::DEM::setFraction
+(
+    volScalarField& particleFraction,
+    const bool first
+)
+{
+    // With couplings every N > 1 steps the fluid's solid fraction reaches
+    // the particles' at a constant rate over the time the change took (not
+    // in one step, as an N-fold d(eps)/dt): it lags theirs by up to an
+    // interval
+    if (couplingInterval_ == 1 || (first && !readFraction(particleFraction)))
+    {
+        particleFraction.primitiveFieldRef() = mappedFraction();
+        particleFraction.correctBoundaryConditions();
+    }
+    else if (!first)
+    {
+        // From the start of this step, over the time the change took and
+        // what the last ramp had left (a coupling sooner than planned)
+        fractionTarget_ = mappedFraction();
+        rampLeft_ += lastRun_.T;
+        ramp(particleFraction);
+    }
+}
+
+
 void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
 {
     clockTime timer;
@@ -1649,9 +1700,6 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     // it is, and read back by a restart)
     const bool end = endNext_ || mesh_.time().writeTime();
     const bool first = !started_;
-    scalar span = 0;
-    grainMomentum before{Zero, 0, 0};
-    vector Fheld(Zero);
 
     if (started_)
     {
@@ -1670,9 +1718,6 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
             handOver();
         }
 
-        span = timeSinceCoupling_;
-        before = momentum();
-        Fheld = returnReduce(dem_->fluidForceSum(), sumOp<vector>());
         advanceDEM();
         coupleNext_ = false;
         endNext_ = false;
@@ -1693,7 +1738,7 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     readParticles();
     if (started_)
     {
-        writeBudget(before, Fheld, span);
+        writeBudget();
         countVanished(nBefore, maxTagBefore);
     }
     route();
@@ -1710,35 +1755,7 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
     }
     started_ = true;
 
-    // The particles' solid fraction.  With couplings every N > 1 steps
-    // the fluid's reaches it in N equal parts (a change of eps spread over
-    // as many steps as it took, not put into one step as an N-fold
-    // d(eps)/dt): it lags the grains' by up to an interval
-    scalarField sp(mesh_.nCells(), Zero);
-    const scalarField& Vc = mesh_.V();
-    forAll(rCells_, j)
-    {
-        const labelList& cells = rCells_[j];
-        const scalarList& w = rWeights_[j];
-        forAll(cells, k)
-        {
-            sp[cells[k]] += rV_[j]*w[k]/Vc[cells[k]];
-        }
-    }
-
-    if (couplingInterval_ == 1 || (first && !readFraction(particleFraction)))
-    {
-        particleFraction.primitiveFieldRef() = sp;
-        particleFraction.correctBoundaryConditions();
-    }
-    else if (!first)
-    {
-        // From the start of this step, over the time the change took and
-        // what the last ramp had left (a coupling sooner than planned)
-        fractionTarget_.transfer(sp);
-        rampLeft_ += span;
-        ramp(particleFraction);
-    }
+    setFraction(particleFraction, first);
 
     K_.setSize(tag_.size(), Zero);
     F_.setSize(tag_.size(), Zero);

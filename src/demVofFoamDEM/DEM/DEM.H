@@ -93,6 +93,26 @@ class DEM
 :
     public particleCoupling
 {
+    // Private Classes
+
+        //- The grains' momentum, mass and count (global)
+        struct grainMomentum
+        {
+            vector P;
+            scalar M;
+            label n;
+        };
+
+        //- A DEM run: the grains before it, the fluid force LIGGGHTS held
+        //  over it (summed), its length
+        struct runRecord
+        {
+            grainMomentum before;
+            vector Ffluid;
+            scalar T;
+        };
+
+
     // Private Data
 
         // Settings
@@ -162,6 +182,9 @@ class DEM
 
             //- The time left until the fluid's solid fraction reaches it
             scalar rampLeft_;
+
+            //- The last DEM run, for the momentum budget
+            runRecord lastRun_;
 
             //- Has the first mapping been done?
             bool started_;
@@ -263,15 +286,6 @@ class DEM
         autoPtr<OFstream> budgetFile_;
 
 
-    // Private Classes
-
-        //- The grains' momentum, mass and count (global)
-        struct grainMomentum
-        {
-            vector P;
-            scalar M;
-            label n;
-        };
 
         //- What the last write of the state wrote (for the completion
         //  record of the time): restart file, its size and checksum,
@@ -341,13 +355,8 @@ class DEM
         grainMomentum momentum() const;
 
         //- Add a line to the grains' momentum budget of the DEM run just
-        //  done (T long, with the fluid force Ffluid held, summed)
-        void writeBudget
-        (
-            const grainMomentum& before,
-            const vector& Ffluid,
-            const scalar T
-        );
+        //  done (lastRun_)
+        void writeBudget();
 
         //- Advance LIGGGHTS over the steps since the last coupling
         void advanceDEM();
@@ -355,6 +364,13 @@ class DEM
         //- The fluid's particle solid fraction one step further towards
         //  the particles' at the last coupling
         void ramp(volScalarField& particleFraction);
+
+        //- The particles' solid fraction of the last mapping
+        tmp<scalarField> mappedFraction() const;
+
+        //- Set the fluid's particle solid fraction after a mapping: the
+        //  particles', or on its way to it (couplings every N > 1 steps)
+        void setFraction(volScalarField& particleFraction, const bool first);
 
         //- Read the fluid's particle solid fraction of the start time (a
         //  restart with couplings every N > 1 steps); false if none
