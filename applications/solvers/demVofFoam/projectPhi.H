@@ -1,6 +1,7 @@
 // Project the flux phi so that d(eps)/dt + div(phi) = 0 (dEpsdt given):
 //
-//     phi -= eps_f grad(Phi) . S_f,  laplacian(eps_f, Phi) = d(eps)/dt + div(phi)
+//     phi -= eps_f grad(Phi) . S_f,
+//     laplacian(eps_f, Phi) = d(eps)/dt + div(phi)
 //
 // Phi (PhiEps, solved from zero each time, so that a restarted run repeats
 // the continuous one) is zero on the patches where p_rgh is fixed (fluid

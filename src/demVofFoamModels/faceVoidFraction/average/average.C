@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "average.H"
+#include "midPoint.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -44,18 +45,11 @@ Foam::tmp<Foam::surfaceScalarField>
 Foam::faceVoidFractions::average::interpolate
 (
     const volScalarField& eps,
-    const surfaceScalarField& phi
+    const surfaceScalarField&
 ) const
 {
-    return combine
-    (
-        eps,
-        phi,
-        [](const scalar epsOwn, const scalar epsNei, const scalar)
-        {
-            return 0.5*(epsOwn + epsNei);
-        }
-    );
+    // OpenFOAM's midPoint scheme: the mean of the two cells
+    return midPoint<scalar>(mesh_).interpolate(eps);
 }
 
 

@@ -16,6 +16,8 @@ Description
     Average face porosity, eps_AD = (eps_D + eps_A)/2: the arithmetic mean of
     the two cells, whatever the mesh spacing (the paper's choice (i)).
 
+    Computed by OpenFOAM's midPoint interpolation scheme.
+
     Reference:
     \verbatim
         Shigematsu, T., Hirose, M., Nishikori, Y., Oda, K. (2004).

@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "donor.H"
+#include "upwind.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -47,15 +48,8 @@ Foam::faceVoidFractions::donor::interpolate
     const surfaceScalarField& phi
 ) const
 {
-    return combine
-    (
-        eps,
-        phi,
-        [](const scalar epsOwn, const scalar epsNei, const scalar flux)
-        {
-            return (flux >= 0) ? epsOwn : epsNei;
-        }
-    );
+    // OpenFOAM's upwind scheme: the owner's value where phi >= 0
+    return upwind<scalar>(mesh_, phi).interpolate(eps);
 }
 
 

@@ -17,6 +17,8 @@ Description
     the void fraction of the cell the fluid leaves, by the sign of the face
     flux of the last solve (the owner where the flux is zero).
 
+    Computed by OpenFOAM's upwind (with the flux phi) interpolation scheme.
+
     Reference:
     \verbatim
         Shigematsu, T., Hirose, M., Nishikori, Y., Oda, K. (2004).

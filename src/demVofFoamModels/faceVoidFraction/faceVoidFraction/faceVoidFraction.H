@@ -62,18 +62,6 @@ protected:
         const fvMesh& mesh_;
 
 
-    // Protected Member Functions
-
-        //- Combine owner and neighbour values on every face; the boundary
-        //  of a non-coupled patch takes the patch value of eps
-        template<class CombineOp>
-        tmp<surfaceScalarField> combine
-        (
-            const volScalarField& eps,
-            const surfaceScalarField& phi,
-            const CombineOp& cop
-        ) const;
-
 
 public:
 
@@ -136,10 +124,6 @@ public:
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-#ifdef NoRepository
-    #include "faceVoidFractionTemplates.C"
-#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

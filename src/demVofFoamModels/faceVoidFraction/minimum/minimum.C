@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "minimum.H"
+#include "localMin.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -44,18 +45,11 @@ Foam::tmp<Foam::surfaceScalarField>
 Foam::faceVoidFractions::minimum::interpolate
 (
     const volScalarField& eps,
-    const surfaceScalarField& phi
+    const surfaceScalarField&
 ) const
 {
-    return combine
-    (
-        eps,
-        phi,
-        [](const scalar epsOwn, const scalar epsNei, const scalar)
-        {
-            return (epsOwn < epsNei) ? epsOwn : epsNei;
-        }
-    );
+    // OpenFOAM's localMin scheme
+    return localMin<scalar>(mesh_).interpolate(eps);
 }
 
 

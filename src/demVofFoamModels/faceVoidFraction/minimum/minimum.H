@@ -18,6 +18,8 @@ Description
     only choice that stayed stable when grains enter the water from above;
     the default.
 
+    Computed by OpenFOAM's localMin interpolation scheme.
+
     Reference:
     \verbatim
         Shigematsu, T., Hirose, M., Nishikori, Y., Oda, K. (2004).
