@@ -6,6 +6,7 @@ outputs.  Slow cases carry the ``slow`` marker and are left out by default
 """
 
 import os
+import shutil
 from pathlib import Path
 
 import pytest
@@ -55,3 +56,17 @@ def tutorial(workdir):
         return done[key]
 
     return run
+
+
+@pytest.fixture(scope="session")
+def slideBase(tutorial, workdir):
+    """The short Watts case at t = 0 (mesh, settled pile), no outputs: the
+    start of the landslide cases of several modules."""
+    src = tutorial("landslide/watts1997").path
+    dst = Path(workdir) / "slide_base"
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(src, dst, symlinks=True, ignore=shutil.ignore_patterns(
+        "log.*", "processor*", "postProcessing", "*.png", "VTK", "runs",
+        "settle", "summary.txt", "[1-9]*", "0.[0-9]*", "log.liggghts*"))
+    return foam.Case(dst)

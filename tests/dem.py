@@ -3,6 +3,7 @@ particle VTK output, drag correlations."""
 
 import math
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +33,62 @@ def dem_box(workdir, name, L, N, particles, template="demBox", **params):
     case = foam.Case.copy(foam.CASES / template, Path(workdir) / name)
     case.render(**values)
     return case
+
+
+def slide(base, dst, endTime, writeInterval=0.1, extra=""):
+    """A copy at dst of the slide case `base` (the short Watts tutorial at
+    t = 0), run to endTime, writing every writeInterval; `extra` more
+    controlDict settings (its controlDict.variant)."""
+    dst = Path(dst)
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(base.path, dst, symlinks=True)
+    (dst / "system" / "controlDict.variant").write_text(
+        "endTime %g; writeInterval %g; %s\n" % (endTime, writeInterval, extra))
+    return foam.Case(dst)
+
+
+def clone(case, dst, upto):
+    """A copy at dst of a finished case with its outputs up to time `upto`
+    (processor directories included), to restart from there."""
+    dst = Path(dst)
+    if dst.exists():
+        shutil.rmtree(dst)
+    shutil.copytree(case.path, dst, symlinks=True,
+                    ignore=shutil.ignore_patterns("log.*", "postProcessing",
+                                                  "VTK"))
+    for root in [dst] + sorted(dst.glob("processor*")):
+        for t in foam.Case(root).times():
+            if float(t) > float(upto) + 1e-12:
+                shutil.rmtree(root / t)
+    return foam.Case(dst)
+
+
+def open_bottom(case, L, liquid=1):
+    """Make the bottom of a dem_box column an outlet (fixed p_rgh; liquid
+    fraction `liquid` flowing in), LIGGGHTS' domain reaching 2 cm below it
+    with no wall there, so that grains can leave the fluid mesh."""
+    p = case.path
+    text = (p / "system/blockMeshDict").read_text()
+    text = text.replace("(0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7));",
+                        "(0 1 5 4) (3 7 6 2) (4 5 6 7));\n    }\n"
+                        "    outlet\n    {\n        type patch;\n"
+                        "        faces ((0 3 2 1));")
+    (p / "system/blockMeshDict").write_text(text)
+    for f, bc in (("U", "type pressureInletOutletVelocity;"
+                        " value uniform (0 0 0);"),
+                  ("p_rgh", "type fixedValue; value uniform 0;"),
+                  ("alpha.water", "type inletOutlet; inletValue uniform %g;"
+                                  " value uniform %g;" % (liquid, liquid))):
+        t = (p / "0" / f).read_text()
+        t = t.replace("boundaryField\n{", "boundaryField\n{\n    outlet { %s }"
+                      % bc)
+        (p / "0" / f).write_text(t)
+    dem_in = (p / "DEM/in.liggghts").read_text()
+    dem_in = dem_in.replace("0 %s units box" % L[2],
+                            "-0.02 %s units box" % L[2])
+    dem_in = re.sub(r"fix walls all wall/gran .* zplane 0\.0\n", "", dem_in)
+    (p / "DEM/in.liggghts").write_text(dem_in)
 
 
 def restart_box(workdir, name, L, N, particles, **params):

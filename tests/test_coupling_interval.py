@@ -7,7 +7,6 @@ are the short Watts slide (soft grains, E = 5e7 Pa, CFD steps of up to
 5 ms) for 0.6 s, from the settled pile of the tutorial.
 """
 
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +14,6 @@ import pytest
 
 import demvofplot
 import dem
-import foam
 
 FIELDS = ("U", "p_rgh", "alpha.water", "phi", "voidFraction",
           "particleFraction")
@@ -26,27 +24,9 @@ PRESSURE_MONITOR = (
     ' mode magnitude; log false; writeControl timeStep; writeInterval 1; }')
 
 
-@pytest.fixture(scope="module")
-def base(tutorial, workdir):
-    """The short Watts case at t = 0 (mesh, settled pile), no outputs."""
-    src = tutorial("landslide/watts1997").path
-    dst = Path(workdir) / "interval_base"
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(src, dst, symlinks=True, ignore=shutil.ignore_patterns(
-        "log.*", "processor*", "postProcessing", "*.png", "VTK", "runs",
-        "settle", "summary.txt", "[1-9]*", "0.[0-9]*", "log.liggghts*"))
-    return foam.Case(dst)
-
-
 def slide(base, workdir, name, interval, endTime, writeInterval):
-    dst = Path(workdir) / ("interval_" + name)
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(base.path, dst, symlinks=True)
-    case = foam.Case(dst)
-    (dst / "system" / "controlDict.variant").write_text(
-        "endTime %g; writeInterval %g;\n" % (endTime, writeInterval))
+    case = dem.slide(base, Path(workdir) / ("interval_" + name), endTime,
+                     writeInterval)
     case.foam_dict("constant/couplingProperties", "DEM.couplingInterval",
                    interval)
     case.foam_dict("system/controlDict", "functions.pressure",
@@ -55,10 +35,10 @@ def slide(base, workdir, name, interval, endTime, writeInterval):
 
 
 @pytest.fixture(scope="module")
-def runs(base, workdir):
+def runs(slideBase, workdir):
     out = {}
     for n in INTERVALS:
-        case = slide(base, workdir, "N%d" % n, n, 0.6, 0.6)
+        case = slide(slideBase, workdir, "N%d" % n, n, 0.6, 0.6)
         case.run("demVofFoam")
         out[n] = case
     return out
@@ -118,10 +98,10 @@ def test_liquid_conserved(runs):
 
 
 @pytest.fixture(scope="module")
-def continuous3(base, workdir):
+def continuous3(slideBase, workdir):
     """Couplings every 3 steps, written every 0.1 s (write times fall
     inside intervals: a write couples at once)."""
-    case = slide(base, workdir, "N3", 3, 0.3, 0.1)
+    case = slide(slideBase, workdir, "N3", 3, 0.3, 0.1)
     case.run("demVofFoam")
     return case
 
@@ -132,16 +112,8 @@ def test_restart_mid_interval_identical(continuous3, workdir):
     (the fluid's solid fraction, still on its way to the grains', is read
     back with the time it was to get there)."""
     first = continuous3.times()[1]
-    dst = Path(workdir) / "interval_N3_restarted"
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(continuous3.path, dst, symlinks=True,
-                    ignore=shutil.ignore_patterns("log.*", "postProcessing",
-                                                  "VTK"))
-    case = foam.Case(dst)
-    for t in case.times():
-        if float(t) > float(first) + 1e-12:
-            shutil.rmtree(dst / t)
+    case = dem.clone(continuous3, Path(workdir) / "interval_N3_restarted",
+                     first)
     case.run("demVofFoam")
     assert "fluid's particle solid fraction of time" in case.log("demVofFoam")
     later = [t for t in continuous3.times() if float(t) > float(first)]

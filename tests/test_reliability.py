@@ -27,43 +27,14 @@ RESTART = Path("uniform") / "DEM" / "liggghts.restart"
 FOOTER = "// ************************************************************************* //"
 
 
-@pytest.fixture(scope="module")
-def slideBase(tutorial, workdir):
-    """The short Watts case at t = 0 (mesh, settled pile), no outputs."""
-    src = tutorial("landslide/watts1997").path
-    dst = Path(workdir) / "reliability_base"
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(src, dst, symlinks=True, ignore=shutil.ignore_patterns(
-        "log.*", "processor*", "postProcessing", "*.png", "VTK", "runs",
-        "settle", "summary.txt", "[1-9]*", "0.[0-9]*", "log.liggghts*"))
-    return foam.Case(dst)
-
-
 def slide(base, workdir, name, endTime, writeInterval=0.1, extra=""):
-    dst = Path(workdir) / ("reliability_" + name)
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(base.path, dst, symlinks=True)
-    case = foam.Case(dst)
-    (dst / "system" / "controlDict.variant").write_text(
-        "endTime %g; writeInterval %g; %s\n" % (endTime, writeInterval, extra))
-    return case
+    return dem.slide(base, Path(workdir) / ("reliability_" + name), endTime,
+                     writeInterval, extra)
 
 
 def clone(case, workdir, name, upto):
     """A copy of a finished case with its outputs up to time `upto`."""
-    dst = Path(workdir) / ("reliability_" + name)
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(case.path, dst, symlinks=True, ignore=shutil.ignore_patterns(
-        "log.*", "postProcessing", "VTK"))
-    new = foam.Case(dst)
-    for root in [dst] + sorted(dst.glob("processor*")):
-        for t in foam.Case(root).times():
-            if float(t) > float(upto) + 1e-12:
-                shutil.rmtree(root / t)
-    return new
+    return dem.clone(case, Path(workdir) / ("reliability_" + name), upto)
 
 
 def final_particles(case):
@@ -310,25 +281,7 @@ def test_grains_leaving_through_open_boundary(workdir):
         "set atom * diameter 0.002 density 2500",
         ENDTIME=0.5, DELTAT=1e-3, MAXDELTAT=2e-3, WRITEINTERVAL=0.25,
         VOIDFRACTION="divided")
-    p = case.path
-    text = (p / "system/blockMeshDict").read_text()
-    text = text.replace("(0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7));",
-                        "(0 1 5 4) (3 7 6 2) (4 5 6 7));\n    }\n"
-                        "    outlet\n    {\n        type patch;\n"
-                        "        faces ((0 3 2 1));")
-    (p / "system/blockMeshDict").write_text(text)
-    for f, bc in (("U", "type pressureInletOutletVelocity; value uniform (0 0 0);"),
-                  ("p_rgh", "type fixedValue; value uniform 0;"),
-                  ("alpha.water", "type inletOutlet; inletValue uniform 1; "
-                                  "value uniform 1;")):
-        t = (p / "0" / f).read_text()
-        t = t.replace("boundaryField\n{", "boundaryField\n{\n    outlet { %s }"
-                      % bc)
-        (p / "0" / f).write_text(t)
-    dem_in = (p / "DEM/in.liggghts").read_text()
-    dem_in = dem_in.replace("0 %s units box" % L[2], "-0.02 %s units box" % L[2])
-    dem_in = re.sub(r"fix walls all wall/gran .* zplane 0\.0\n", "", dem_in)
-    (p / "DEM/in.liggghts").write_text(dem_in)
+    dem.open_bottom(case, L)
     case.run("blockMesh")
     case.run("demVofFoam")
     log = case.log("demVofFoam")

@@ -16,52 +16,34 @@ removal itself (which grains, at which step, nothing else disturbed).
 """
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import dem
-import foam
 
 L = (0.02, 0.02, 0.04)
 DEMDT = 1e-5
 END = 0.03
 
 
-def open_bottom(case):
-    """The column's bottom an outlet, LIGGGHTS' domain reaching below it
-    with no wall there, the fluid a near vacuum (no water)."""
+def near_vacuum(case):
+    """Open the column's bottom (dem.open_bottom) with no liquid in it or
+    flowing in: the fluid a near vacuum; neighbour lists rebuilt every 20
+    steps without a distance check (a skin of 1 mm covers that), so that
+    lists left stale by a deletion would stay so until the next rebuild,
+    and show."""
+    dem.open_bottom(case, L, liquid=0)
     p = case.path
-    text = (p / "system/blockMeshDict").read_text()
-    text = text.replace("(0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7));",
-                        "(0 1 5 4) (3 7 6 2) (4 5 6 7));\n    }\n"
-                        "    outlet\n    {\n        type patch;\n"
-                        "        faces ((0 3 2 1));")
-    (p / "system/blockMeshDict").write_text(text)
-    for f, bc in (("U", "type pressureInletOutletVelocity;"
-                        " value uniform (0 0 0);"),
-                  ("p_rgh", "type fixedValue; value uniform 0;"),
-                  ("alpha.water", "type inletOutlet; inletValue uniform 0;"
-                                  " value uniform 0;")):
-        t = (p / "0" / f).read_text()
-        t = t.replace("boundaryField\n{", "boundaryField\n{\n    outlet { %s }"
-                      % bc)
-        if f == "alpha.water":
-            t = re.sub(r"internalField\s+uniform\s+1;",
-                       "internalField   uniform 0;", t)
-        (p / "0" / f).write_text(t)
+    t = (p / "0" / "alpha.water").read_text()
+    (p / "0" / "alpha.water").write_text(
+        re.sub(r"internalField\s+uniform\s+1;", "internalField   uniform 0;",
+               t))
     tp = (p / "constant/transportProperties").read_text()
     tp = tp.replace("nu              1.48e-05;\n    rho             1;",
                     "nu              1e-05;\n    rho             1e-06;")
     (p / "constant/transportProperties").write_text(tp)
     dem_in = (p / "DEM/in.liggghts").read_text()
-    dem_in = dem_in.replace("0 %s units box" % L[2],
-                            "-0.02 %s units box" % L[2])
-    dem_in = re.sub(r"fix walls all wall/gran .* zplane 0\.0\n", "", dem_in)
-    # neighbour lists rebuilt every 20 steps without a distance check (a
-    # skin of 1 mm covers that): lists left stale by a deletion would stay
-    # so until the next rebuild, and show
     dem_in = dem_in.replace("neigh_modify    delay 0",
                             "neigh_modify    delay 0 every 20 check no")
     (p / "DEM/in.liggghts").write_text(dem_in)
@@ -79,7 +61,7 @@ def coupled(workdir):
         "velocity all set 0 0 -0.2 units box",
         ENDTIME=END, DELTAT=2e-4, MAXDELTAT=2e-4, WRITEINTERVAL=END,
         DEMDT=DEMDT, VOIDFRACTION="divided", SKIN=1e-3)
-    open_bottom(case)
+    near_vacuum(case)
     text = (case.path / "constant/transportProperties").read_text()
     assert "rho             1e-06;" in text
     case.foam_dict("system/controlDict", "adjustTimeStep", "no")

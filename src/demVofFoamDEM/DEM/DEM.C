@@ -25,7 +25,6 @@ License
 #include "addToRunTimeSelectionTable.H"
 #include "demVofTime.H"
 #include "functionObject.H"
-#include "uniformDimensionedFields.H"
 #include "SHA1.H"
 #include <fstream>
 #include <sstream>
@@ -807,15 +806,10 @@ void Foam::particleCouplings::DEM::writeBudget()
     // it hands a new one over) and of gravity (constant/g).  The rest is
     // what walls did (grain-grain contacts cancel).
     const grainMomentum after(momentum());
-    const objectRegistry& db =
-        mesh_.foundObject<uniformDimensionedVectorField>("g")
-      ? static_cast<const objectRegistry&>(mesh_)
-      : static_cast<const objectRegistry&>(mesh_.time());
-    const vector g(db.lookupObject<uniformDimensionedVectorField>("g").value());
     const grainMomentum& before = lastRun_.before;
     const vector dP(after.P - before.P);
     const vector Ifluid(lastRun_.T*lastRun_.Ffluid);
-    const vector Igravity(lastRun_.T*before.M*g);
+    const vector Igravity(lastRun_.T*before.M*lastRun_.g);
     const vector rest(dP - Ifluid - Igravity);
 
     if (!Pstream::master())
@@ -1144,7 +1138,7 @@ Foam::particleCouplings::DEM::DEM
     endThis_(false),
     fractionTarget_(),
     rampLeft_(0),
-    lastRun_{{Zero, 0, 0}, Zero, 0},
+    lastRun_{{Zero, 0, 0}, Zero, 0, Zero},
     started_(false),
     restarted_(false),
     impulseTime_(0),
@@ -1537,12 +1531,9 @@ void Foam::particleCouplings::DEM::advanceDEM()
 
     // For the momentum budget: the grains before, the force LIGGGHTS
     // holds, the run's length
-    lastRun_ =
-    {
-        momentum(),
-        returnReduce(dem_->fluidForceSum(), sumOp<vector>()),
-        timeSinceCoupling_
-    };
+    lastRun_.before = momentum();
+    lastRun_.Ffluid = returnReduce(dem_->fluidForceSum(), sumOp<vector>());
+    lastRun_.T = timeSinceCoupling_;
 
     dem_->advance(nSteps);
 
@@ -1723,10 +1714,6 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
         endNext_ = false;
         endThis_ = end;
     }
-    else
-    {
-        endThis_ = false;
-    }
 
     timeDEM_ = timer.timeIncrement();
     exchangeTime_ = 0;
@@ -1868,6 +1855,9 @@ void Foam::particleCouplings::DEM::afterFluidSolve
     timeFluid_ = fluidTimer_.timeIncrement();
     clockTime timer;
     const scalar exchange0 = exchangeTime_;
+
+    // Gravity, for the grains' momentum budget
+    lastRun_.g = fluid.g;
 
     // The solved fluid at the particles
     List<vector> U(cellAverage(fluid.U));

@@ -104,12 +104,13 @@ class DEM
         };
 
         //- A DEM run: the grains before it, the fluid force LIGGGHTS held
-        //  over it (summed), its length
+        //  over it (summed), its length, gravity (the fluid's)
         struct runRecord
         {
             grainMomentum before;
             vector Ffluid;
             scalar T;
+            vector g;
         };
 
 
