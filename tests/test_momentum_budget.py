@@ -26,14 +26,8 @@ GRAINS = ("lattice sc 0.006\n"
 
 
 def budget(case):
-    rows = []
-    path = case.path / "postProcessing" / "DEM" / "0" / "momentum.dat"
-    for line in path.read_text().splitlines():
-        if line.startswith("#"):
-            continue
-        rows.append([float(v) for v in
-                     line.replace("(", " ").replace(")", " ").split()])
-    return np.array(rows)
+    return foam.read_dat(case.path / "postProcessing" / "DEM" / "0"
+                         / "momentum.dat")
 
 
 @pytest.fixture(scope="module", params=[1, 2])
