@@ -39,7 +39,7 @@ Description
 
     Output: at every write time the particles as legacy VTK in
     VTK/particles/ (position, velocity, diameter, density, fluid force),
-    with VTK/particles.vtk.series for ParaView.
+    with VTK/particles/particles.vtk.series for ParaView.
 
 Usage
     In constant/couplingProperties:
@@ -71,10 +71,8 @@ SourceFiles
 #include "voidFractionModel.H"
 #include "particleForce.H"
 #include "liggghtsWrapper.H"
-#include "cellLocator.H"
-#include "mapDistribute.H"
+#include "particleMap.H"
 #include "PtrList.H"
-#include "Map.H"
 #include "clockTime.H"
 #include "OFstream.H"
 
@@ -136,23 +134,8 @@ class DEM
             PtrList<particleForce> forces_;
 
 
-        // Mesh
-
-            //- Point location on this rank
-            cellLocator locator_;
-
-            //- Every rank's mesh bounding box
-            List<boundBox> procBb_;
-
-            //- Largest cell length (global), for the spread radius
-            scalar DeltaMax_;
-
-            //- Periodic images: the zero shift first, then the shifts of
-            //  the translational cyclic patches and their combinations
-            List<vector> images_;
-
-            //- Bounding box of the whole mesh
-            boundBox meshBb_;
+        //- Where the particles are in the mesh, their cells' weights
+        autoPtr<particleMap> map_;
 
 
         // Time
@@ -207,9 +190,6 @@ class DEM
             scalarField rhoP_;
             scalarField V_;
 
-            //- Fraction of each particle's sub-volumes found in the mesh
-            scalarField found_;
-
             //- Drag coefficient per unit particle volume
             scalarField K_;
 
@@ -236,26 +216,6 @@ class DEM
             vector reactionApplied_;
 
 
-        // Particles mapped on this rank (from any rank)
-
-            //- Routing: this rank's particles to the ranks that map them
-            autoPtr<mapDistribute> map_;
-
-            //- Number of particles mapped here
-            label nRemote_;
-
-            //- Their volume and velocity
-            scalarField rV_;
-            vectorField rUp_;
-
-            //- Their cells on this rank and normalised weights
-            labelListList rCells_;
-            List<scalarList> rWeights_;
-
-            //- Cell of each particle's centre at the last coupling, by tag
-            Map<label> lastCell_;
-
-
         // Statistics of the last coupling
 
             label nGlobal_;
@@ -268,9 +228,9 @@ class DEM
             scalar timeForces_;
             scalar timeFluid_;
 
-            //- Time in communication between the ranks (routing the
-            //  particles, their fluid data and forces) this coupling
-            mutable scalar exchangeTime_;
+            //- The particle map's communication time at the start of
+            //  this coupling
+            scalar exchangeStart_;
 
             //- Wall clock of the fluid solve
             clockTime fluidTimer_;
@@ -299,120 +259,165 @@ class DEM
 
     // Private Member Functions
 
-        //- Read the settings and check them against LIGGGHTS
-        void checkSetup() const;
+        // Start (DEM.C)
 
-        //- The periodic shifts of the mesh's translational cyclic patches
-        void findImages();
+            //- Read the settings of the DEM dictionary; the input's path
+            fileName readSettings(const dictionary& couplingDict);
 
-        //- Does the ball (x, R) meet the box?
-        static bool meets(const boundBox& bb, const point& x, const scalar R);
+            //- Select the void fraction, drag and force models
+            void selectModels(const dictionary& couplingDict);
 
-        //- Read this rank's particles from LIGGGHTS
-        void readParticles();
+            //- Start LIGGGHTS with the case's input (from the restart of
+            //  the start time if there is one)
+            void startLIGGGHTS(const fileName& inputPath);
 
-        //- Hand the fluid force (in tag order) to LIGGGHTS
-        void pushFluidForce(const vectorField& F);
+            //- Check LIGGGHTS' set-up: units and fixes
+            void checkInput() const;
 
-        //- Route particles to the ranks that map them
-        void route();
+            //- Check the CFD time controls against the DEM time step
+            void checkTimeStep() const;
 
-        //- Locate the sub-volumes of the routed particles in this mesh
-        void locate();
 
-        //- Sum over the ranks, per particle of this rank
-        template<class Type>
-        void reverseSum(List<Type>& remote) const;
+        // Particles (DEMParticles.C)
 
-        //- Send per-particle values to the ranks that map them
-        template<class Type>
-        void distribute(List<Type>& local) const;
+            //- Read this rank's particles from LIGGGHTS, in tag order
+            void readParticles();
 
-        //- Weighted average of a cell field over each mapped particle
-        template<class Type>
-        List<Type> cellAverage
-        (
-            const GeometricField<Type, fvPatchField, volMesh>& fld
-        ) const;
+            //- Stop on particles of a non-positive size or density, or
+            //  whose state is not finite
+            void checkParticles() const;
 
-        //- Remove from LIGGGHTS the particles outside the fluid mesh
-        void removeLost();
+            //- Map this rank's particles; count those outside the mesh
+            void mapParticles();
 
-        //- A data file postProcessing/DEM/<start time>/<name> (master)
-        autoPtr<OFstream> openData
-        (
-            const word& name,
-            const string& header
-        ) const;
+            //- Hand the fluid force (in tag order) to LIGGGHTS
+            void pushFluidForce(const vectorField& F);
 
-        //- Stop if a data file could not be written
-        static void checkData(const OFstream& os);
+            //- Remove from LIGGGHTS the particles outside the fluid mesh
+            void removeLost();
 
-        //- Add a line (time, DEM step, count, tags) to the file of the
-        //  grains removed
-        void writeRemoved(const int64_t step, const labelList& tags);
+            //- The communication time of this coupling so far
+            scalar exchangeTime() const;
 
-        //- The grains' momentum and mass (of the last mapping)
-        grainMomentum momentum() const;
+            //- Count the grains LIGGGHTS deleted itself (left its box)
+            //  since the last coupling, from the count and largest tag then
+            void countVanished(const label nBefore, const label maxTagBefore);
 
-        //- Add a line to the grains' momentum budget of the DEM run just
-        //  done (lastRun_)
-        void writeBudget();
+            //- The grains' momentum and mass (of the last mapping)
+            grainMomentum momentum() const;
 
-        //- Advance LIGGGHTS over the steps since the last coupling
-        void advanceDEM();
 
-        //- The fluid's particle solid fraction one step further towards
-        //  the particles' at the last coupling
-        void ramp(volScalarField& particleFraction);
+        // Coupling (DEM.C)
 
-        //- The particles' solid fraction of the last mapping
-        tmp<scalarField> mappedFraction() const;
+            //- Advance LIGGGHTS over the steps since the last coupling
+            void advanceDEM();
 
-        //- Set the fluid's particle solid fraction after a mapping: the
-        //  particles', or on its way to it (couplings every N > 1 steps)
-        void setFraction(volScalarField& particleFraction, const bool first);
+            //- Read, map and count the particles after a DEM run
+            void updateParticles(const bool first);
 
-        //- Read the fluid's particle solid fraction of the start time (a
-        //  restart with couplings every N > 1 steps); false if none
-        bool readFraction(volScalarField& particleFraction) const;
+            //- The fluid's particle solid fraction one step further towards
+            //  the particles' at the last coupling
+            void ramp(volScalarField& particleFraction);
 
-        //- Hand over the mean fluid force since the last hand-over; the
-        //  next step couples
-        void handOver();
+            //- Set the fluid's particle solid fraction after a mapping: the
+            //  particles', or on its way to it (couplings every N > 1
+            //  steps)
+            void setFraction
+            (
+                volScalarField& particleFraction,
+                const bool first
+            );
 
-        //- Write the particles as VTK
-        void writeParticles() const;
+            //- Average the fluid over the particles; their drag coefficient
+            void fluidAtParticles(const fluidState&, const volScalarField&);
 
-        //- Write LIGGGHTS' restart file into the time directory
-        void writeRestart();
+            //- Stop if the fluid force is held longer than twice a grain's
+            //  response time rho_p/K (explicit exchange unstable)
+            void checkResponseTime() const;
 
-        //- The case directory (of a serial case too, whatever its name)
-        fileName caseRoot() const;
+            //- The fluid force on the particles (drag, then the other
+            //  forces), zero for those outside the mesh; the explicit
+            //  reaction on the fluid added to reaction_
+            tmp<vectorField> fluidForce(const fluidState& fluid);
 
-        //- SHA1 of a file's bytes
-        static word fileDigest(const fileName& file);
+            //- Hold the force for LIGGGHTS: at once before the first step,
+            //  else its mean over the interval at the interval's end
+            void holdForce(const vectorField& F);
 
-        //- SHA1 of LIGGGHTS' grains (tags, positions, velocities in tag
-        //  order), the same on every rank
-        word grainsDigest() const;
+            //- Hand over the mean fluid force since the last hand-over; the
+            //  next step couples
+            void handOver();
 
-        //- The LIGGGHTS restart of the start time, checked against its
-        //  completion record (empty for an initial state)
-        fileName findRestart();
 
-        //- Check that LIGGGHTS continues the state written at the start
-        //  time (after the DEM input ran)
-        void checkRestarted(const fileName& restart) const;
+        // Output and restart (DEMIO.C)
 
-        //- Stop if the fluid force is held longer than twice a grain's
-        //  response time rho_p/K (explicit exchange unstable)
-        void checkResponseTime() const;
+            //- Register the writer of the state with the fields
+            void startWriter();
 
-        //- Count the grains LIGGGHTS deleted itself (left its box) since
-        //  the last coupling, from the count and largest tag then
-        void countVanished(const label nBefore, const label maxTagBefore);
+            //- A data file postProcessing/DEM/<start time>/<name> (master)
+            autoPtr<OFstream> openData
+            (
+                const word& name,
+                const string& header
+            ) const;
 
+            //- Stop if a data file could not be written
+            static void checkData(const OFstream& os);
+
+            //- Add a line (time, DEM step, count, tags) to the file of the
+            //  grains removed
+            void writeRemoved(const int64_t step, const labelList& tags);
+
+            //- Add a line to the grains' momentum budget of the DEM run
+            //  just done (lastRun_)
+            void writeBudget();
+
+            //- The coupling's log lines: counts, exchange totals, timers
+            void report
+            (
+                const vectorField& F,
+                const volScalarField& epsP,
+                const vector& dragFluid
+            ) const;
+
+            //- Write the particles as VTK, and the series of those written
+            void writeParticles() const;
+
+            //- Write ParaView's series of the particle files in dir
+            void writeSeries(const fileName& dir) const;
+
+            //- Write LIGGGHTS' restart file into the time directory
+            void writeRestart();
+
+            //- The case directory (of a serial case too, whatever its name)
+            fileName caseRoot() const;
+
+            //- SHA1 of a file's bytes
+            static word fileDigest(const fileName& file);
+
+            //- SHA1 of LIGGGHTS' grains (tags, positions, velocities in tag
+            //  order), the same on every rank
+            word grainsDigest() const;
+
+            //- The LIGGGHTS restart of the start time, checked against its
+            //  completion record (empty for an initial state)
+            fileName findRestart();
+
+            //- Stop if the restart file differs from its record
+            void checkRestartFile
+            (
+                const fileName& file,
+                const dictionary& rec,
+                const fileName& recordFile
+            ) const;
+
+            //- Check that LIGGGHTS continues the state written at the start
+            //  time (after the DEM input ran)
+            void checkRestarted(const fileName& restart) const;
+
+            //- Read the fluid's particle solid fraction of the start time (a
+            //  restart with couplings every N > 1 steps); false if none
+            bool readFraction(volScalarField& particleFraction) const;
 
 public:
 

@@ -1,0 +1,680 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Description
+    Output of the DEM coupling: the particles as VTK, LIGGGHTS' restart and
+    the record a restart checks, the data files of postProcessing/DEM, the
+    log lines; reading a restart back.
+
+\*---------------------------------------------------------------------------*/
+
+#include "DEM.H"
+#include "demVofTime.H"
+#include "functionObject.H"
+#include "foamVtkSeriesWriter.H"
+#include "OSspecific.H"
+#include "SHA1.H"
+#include <fstream>
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Local Classes * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace particleCouplings
+{
+
+// Writes the particles and LIGGGHTS' restart whenever the fields are
+// written (write times, writeNow, a stop signal): registered with the mesh
+class DEMstateWriter
+:
+    public regIOobject
+{
+    DEM& dem_;
+
+public:
+
+    DEMstateWriter(const fvMesh& mesh, DEM& dem)
+    :
+        regIOobject
+        (
+            IOobject
+            (
+                "DEMstate",
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            )
+        ),
+        dem_(dem)
+    {}
+
+    virtual bool writeData(Ostream&) const
+    {
+        return true;
+    }
+
+    virtual bool writeObject
+    (
+        IOstream::streamFormat,
+        IOstream::versionNumber,
+        IOstream::compressionType,
+        const bool
+    ) const
+    {
+        // A failed write stops the run (the time stays incomplete)
+        dem_.writeState();
+        return true;
+    }
+};
+
+} // End namespace particleCouplings
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The per-particle values of every rank, in rank order, on the master
+// (empty elsewhere); all ranks call
+template<class Container>
+Container gathered(const Container& local)
+{
+    using namespace Foam;
+    List<Container> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    return
+        Pstream::master()
+      ? ListListOps::combine<Container>(all, accessOp<Container>())
+      : Container();
+}
+
+// Legacy VTK: the points as vertices
+void writeVtkPoints(Foam::Ostream& os, const Foam::pointField& x)
+{
+    os  << "POINTS " << x.size() << " double" << Foam::nl;
+    for (const Foam::point& p : x)
+    {
+        os  << p.x() << ' ' << p.y() << ' ' << p.z() << Foam::nl;
+    }
+    os  << "VERTICES " << x.size() << ' ' << 2*x.size() << Foam::nl;
+    forAll(x, i)
+    {
+        os  << "1 " << i << Foam::nl;
+    }
+}
+
+
+// Legacy VTK: a scalar point field
+void writeVtkScalars
+(
+    Foam::Ostream& os,
+    const char* name,
+    const Foam::scalarField& values
+)
+{
+    os  << "SCALARS " << name << " double 1" << Foam::nl
+        << "LOOKUP_TABLE default" << Foam::nl;
+    for (const Foam::scalar v : values)
+    {
+        os  << v << Foam::nl;
+    }
+}
+
+
+// Legacy VTK: a vector point field
+void writeVtkVectors
+(
+    Foam::Ostream& os,
+    const char* name,
+    const Foam::vectorField& values
+)
+{
+    os  << "VECTORS " << name << " double" << Foam::nl;
+    for (const Foam::vector& v : values)
+    {
+        os  << v.x() << ' ' << v.y() << ' ' << v.z() << Foam::nl;
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::particleCouplings::DEM::startWriter()
+{
+    writer_.reset(new DEMstateWriter(mesh_, *this));
+}
+
+
+Foam::autoPtr<Foam::OFstream> Foam::particleCouplings::DEM::openData
+(
+    const word& name,
+    const string& header
+) const
+{
+    // postProcessing/DEM/<start time>/, as a function object's output
+    const Time& runTime = mesh_.time();
+    const fileName dir
+    (
+        runTime.globalPath()/functionObject::outputPrefix/"DEM"
+       /runTime.timeName(runTime.startTime().value())
+    );
+    mkDir(dir);
+    autoPtr<OFstream> os(new OFstream(dir/name));
+    os->precision(12);
+    *os << header.c_str() << endl;
+    return os;
+}
+
+
+void Foam::particleCouplings::DEM::checkData(const OFstream& os)
+{
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Could not write " << os.name() << " (a full disk, a quota?)"
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::particleCouplings::DEM::writeRemoved
+(
+    const int64_t step,
+    const labelList& tags
+)
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    if (!removedFile_.valid())
+    {
+        removedFile_ = openData
+        (
+            "removedParticles.dat",
+            "# Grains removed after they left the fluid mesh\n"
+            "# Time\tDEM step\tcount\ttags"
+        );
+    }
+
+    OFstream& os = *removedFile_;
+    os  << mesh_.time().timeName() << tab << step << tab << tags.size()
+        << tab;
+    forAll(tags, i)
+    {
+        os  << (i ? " " : "") << tags[i];
+    }
+    os  << endl;
+    checkData(os);
+}
+
+
+void Foam::particleCouplings::DEM::writeBudget()
+{
+    // What LIGGGHTS did over the run against what it was given: the
+    // grains' change of momentum (their velocities before and after)
+    // less the impulse of the fluid force held over the run (the force is
+    // constant over it: the wrapper corrects the last step's force when
+    // it hands a new one over) and of gravity (constant/g).  The rest is
+    // what walls did (grain-grain contacts cancel).
+    const grainMomentum after(momentum());
+    const grainMomentum& before = lastRun_.before;
+    const vector dP(after.P - before.P);
+    const vector Ifluid(lastRun_.T*lastRun_.Ffluid);
+    const vector Igravity(lastRun_.T*before.M*lastRun_.g);
+    const vector rest(dP - Ifluid - Igravity);
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+    if (!budgetFile_.valid())
+    {
+        budgetFile_ = openData
+        (
+            "momentum.dat",
+            "# Momentum of the grains over each DEM run [N s]: change dP,"
+            " impulse of the fluid force and of gravity, the rest (walls;"
+            " 0 without wall contacts)\n"
+            "# Time\tgrains before\tafter\tP\tdP\tI_fluid\tI_gravity"
+            "\trest"
+        );
+    }
+    OFstream& os = *budgetFile_;
+    os  << mesh_.time().timeName() << tab << before.n << tab << after.n
+        << tab << after.P << tab << dP << tab << Ifluid << tab << Igravity
+        << tab << rest << endl;
+    checkData(os);
+}
+
+
+void Foam::particleCouplings::DEM::report
+(
+    const vectorField& F,
+    const volScalarField& epsP,
+    const vector& dragFluid
+) const
+{
+    // Momentum balance of the exchange: the fluid received, through Ksl
+    // and KslUp, the drag reversed plus last step's explicit reaction
+    const vector dragParticles = gSum(Fdrag_);
+    const vector totalParticles = gSum(F);
+    const scalar scale = max(mag(dragParticles), VSMALL);
+
+    Info<< "DEM coupling: " << nGlobal_ << " particles";
+    if (nLost_)
+    {
+        Info<< " (" << nLost_ << " outside the mesh)";
+    }
+    if (nRemoved_)
+    {
+        Info<< ", " << nRemoved_ << " removed after leaving the mesh";
+    }
+    Info<< ", min(eps_p) " << gMin(epsP.primitiveField()) << nl
+        << "    fluid force on particles " << totalParticles
+        << " N, drag " << dragParticles << " N" << nl
+        << "    drag on the fluid " << dragFluid
+        << " N, balance |particles + fluid|/|drag| = "
+        << mag(dragParticles + dragFluid)/scale << nl
+        << "    time: DEM " << timeDEM_ << " s, mapping " << timeMap_
+        << " s, forces " << timeForces_ << " s, exchange "
+        << exchangeTime() << " s, fluid " << timeFluid_ << " s" << endl;
+}
+
+
+Foam::fileName Foam::particleCouplings::DEM::caseRoot() const
+{
+    // A serial case directory may be named processor..., which OpenFOAM
+    // would take for a part of a parallel case
+    const Time& runTime = mesh_.time();
+    return Pstream::parRun() ? runTime.globalPath() : runTime.path();
+}
+
+
+Foam::word Foam::particleCouplings::DEM::fileDigest(const fileName& file)
+{
+    std::ifstream is(file.c_str(), std::ios::binary);
+    SHA1 sha;
+    std::vector<char> buf(1 << 16);
+    while (is.good())
+    {
+        is.read(buf.data(), buf.size());
+        sha.append(buf.data(), is.gcount());
+    }
+    return word(sha.digest().str());
+}
+
+
+Foam::word Foam::particleCouplings::DEM::grainsDigest() const
+{
+    // LIGGGHTS' grains as it holds them now (all ranks), in tag order:
+    // tags, positions and velocities, bit for bit
+    labelList localTag;
+    pointField localX;
+    vectorField localU;
+    scalarField d;
+    scalarField rho;
+    dem_->localParticles(localTag, localX, localU, d, rho);
+
+    const labelList tag(gathered(localTag));
+    const pointField x(gathered(localX));
+    const vectorField U(gathered(localU));
+
+    word digest;
+    if (Pstream::master())
+    {
+        labelList order;
+        sortedOrder(tag, order);
+        SHA1 sha;
+        for (const label i : order)
+        {
+            sha.append(reinterpret_cast<const char*>(&tag[i]), sizeof(label));
+            sha.append(reinterpret_cast<const char*>(x[i].cdata()), 3*8);
+            sha.append(reinterpret_cast<const char*>(U[i].cdata()), 3*8);
+        }
+        digest = sha.digest().str();
+    }
+    Pstream::scatter(digest);
+    return digest;
+}
+
+
+void Foam::particleCouplings::DEM::writeRestart()
+{
+    // In the time directory's uniform/ (of the master in parallel), so
+    // that purgeWrite removes it with the fields and reconstructPar and
+    // decomposePar carry it with the time
+    const Time& runTime = mesh_.time();
+    const fileName dir(runTime.timePath()/"uniform"/"DEM");
+    fileName file(dir/"liggghts.restart");
+    if (Pstream::master())
+    {
+        mkDir(dir);
+        if (exists(file, false, false))
+        {
+            rm(file);
+        }
+    }
+    Pstream::scatter(file);
+
+    if (!dem_->writeRestart(file))
+    {
+        FatalErrorInFunction
+            << "LIGGGHTS could not write its restart " << file
+            << " completely (a full disk, a quota?)." << nl
+            << "    Time " << runTime.timeName() << " is left incomplete;"
+            << " the last complete time is as it was" << exit(FatalError);
+    }
+
+    record_.clear();
+    record_.add("type", word("DEM"));
+    record_.add("restart", fileName("uniform/DEM/liggghts.restart"));
+    if (Pstream::master())
+    {
+        record_.add("bytes", string(std::to_string(Foam::fileSize(file))));
+        record_.add("sha1", string(fileDigest(file)));
+    }
+    record_.add("nParticles", dem_->nGlobal());
+    record_.add("step", string(std::to_string(dem_->step())));
+    record_.add("grains", string(grainsDigest()));
+    if (rampLeft_ > 0)
+    {
+        // The fluid's solid fraction is still on its way to the grains'
+        // (couplings every N > 1 steps): the time it has left
+        std::ostringstream os;
+        os.precision(17);
+        os << rampLeft_;
+        record_.add("rampLeft", string(os.str()));
+    }
+    Pstream::scatter(record_);
+}
+
+
+void Foam::particleCouplings::DEM::writeParticles() const
+{
+    const labelList tag(gathered(tag_));
+    const pointField x(gathered(x_));
+    const vectorField U(gathered(Up_));
+    const scalarField d(gathered(d_));
+    const scalarField rho(gathered(rhoP_));
+    const vectorField F(gathered(F_));
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const Time& runTime = mesh_.time();
+    const fileName dir(caseRoot()/"VTK"/"particles");
+    const fileName file(dir/("particles_" + runTime.timeName() + ".vtk"));
+    if (!mkDir(dir) || !isDir(dir))
+    {
+        FatalErrorInFunction
+            << "Cannot create the directory " << dir << " for the grains"
+            << " (is it a file, or the case not writable?)." << nl
+            << "    Time " << runTime.timeName() << " is left incomplete;"
+            << " the last complete time is as it was" << exit(FatalError);
+    }
+
+    {
+        OFstream os(file);
+        os.precision(10);
+        os  << "# vtk DataFile Version 3.0" << nl
+            << "demVofFoam particles at t = " << runTime.timeName() << nl
+            << "ASCII" << nl
+            << "DATASET POLYDATA" << nl;
+        writeVtkPoints(os, x);
+        os  << "POINT_DATA " << x.size() << nl
+            << "SCALARS id int 1" << nl << "LOOKUP_TABLE default" << nl;
+        for (const label t : tag)
+        {
+            os  << t << nl;
+        }
+        writeVtkScalars(os, "diameter", d);
+        writeVtkScalars(os, "radius", 0.5*d);
+        writeVtkScalars(os, "density", rho);
+        writeVtkVectors(os, "velocity", U);
+        writeVtkVectors(os, "fluidForce", F);
+        os.flush();
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write the grains to " << file
+                << " (a full disk, or not writable?)." << nl
+                << "    Time " << runTime.timeName() << " is left"
+                << " incomplete; the last complete time is as it was"
+                << exit(FatalError);
+        }
+    }
+
+    writeSeries(dir);
+}
+
+
+void Foam::particleCouplings::DEM::writeSeries(const fileName& dir) const
+{
+    // ParaView's time series of every particle file written so far (by
+    // this run or earlier ones), next to them
+    vtk::seriesWriter series;
+    for (const fileName& f : readDir(dir, fileName::FILE))
+    {
+        const word name(f.name());
+        if (name.size() > 14 && name.startsWith("particles_"))
+        {
+            scalar value;
+            if (readScalar(name.substr(10, name.size() - 14), value))
+            {
+                series.append(value, name);
+            }
+        }
+    }
+    series.sort();
+
+    const fileName seriesFile(dir/"particles.vtk.series");
+    {
+        OFstream os(seriesFile + ".tmp");
+        series.print(os);
+        os.flush();
+        if (!os.good())
+        {
+            rm(seriesFile + ".tmp");
+        }
+    }
+    if (!mv(seriesFile + ".tmp", seriesFile))
+    {
+        FatalErrorInFunction
+            << "Cannot write " << seriesFile << " (a full disk, or not"
+            << " writable?)" << exit(FatalError);
+    }
+}
+
+
+Foam::fileName Foam::particleCouplings::DEM::findRestart()
+{
+    const Time& runTime = mesh_.time();
+    const fileName timeDir(runTime.timePath());
+
+    if (!demVof::demVofTime::written(timeDir))
+    {
+        // An initial state: LIGGGHTS starts from its input as it is
+        return fileName::null;
+    }
+
+    const fileName recordFile
+    (
+        timeDir/"uniform"/demVof::demVofTime::recordName
+    );
+    const dictionary record(demVof::demVofTime::readRecord(timeDir));
+    if (record.empty())
+    {
+        FatalErrorInFunction
+            << "The start time " << runTime.timeName() << " has no"
+            << " completion record " << recordFile << ": there is no"
+            << " record of the grains written with it, so they cannot be"
+            << " continued. Start from a complete time written by"
+            << " demVofFoam" << exit(FatalError);
+    }
+    if (!record.isDict("particles"))
+    {
+        Info<< "DEM: the start time " << runTime.timeName() << " was"
+            << " written without grains; LIGGGHTS starts from its input"
+            << endl;
+        return fileName::null;
+    }
+    const dictionary& rec = record.subDict("particles");
+
+    // The restart file, as written (the master reads it)
+    const fileName file(timeDir/rec.get<fileName>("restart"));
+    checkRestartFile(file, rec, recordFile);
+    record_ = rec;
+    return file;
+}
+
+
+void Foam::particleCouplings::DEM::checkRestartFile
+(
+    const fileName& file,
+    const dictionary& rec,
+    const fileName& recordFile
+) const
+{
+    const Time& runTime = mesh_.time();
+    if (Pstream::master())
+    {
+        string problem;
+        if (!isFile(file))
+        {
+            problem = "it is missing";
+        }
+        else if
+        (
+            std::to_string(Foam::fileSize(file)) != rec.get<string>("bytes")
+        )
+        {
+            problem =
+                "it has " + std::to_string(Foam::fileSize(file))
+              + " bytes, " + rec.get<string>("bytes") + " were written";
+        }
+        else if (fileDigest(file) != rec.get<string>("sha1"))
+        {
+            problem = "its contents differ from what was written";
+        }
+        if (!problem.empty())
+        {
+            FatalErrorInFunction
+                << "LIGGGHTS' restart " << file << " of the start time "
+                << runTime.timeName() << " is damaged: " << problem.c_str()
+                << " (completion record " << recordFile << ")." << nl
+                << "    The grains cannot be continued from it; start from"
+                << " another complete time" << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::particleCouplings::DEM::checkRestarted
+(
+    const fileName& restart
+) const
+{
+    // The DEM input must have read ${restart} and left the grains as
+    // they were written
+    const string step(std::to_string(dem_->step()));
+    const label n = dem_->nGlobal();
+    const word grains(grainsDigest());
+
+    if
+    (
+        step != record_.get<string>("step")
+     || n != record_.get<label>("nParticles")
+     || grains != record_.get<string>("grains")
+    )
+    {
+        FatalErrorInFunction
+            << "After the DEM input " << input_ << " LIGGGHTS holds " << n
+            << " grains at DEM step " << step.c_str() << "; the restart "
+            << restart << " holds " << record_.get<label>("nParticles")
+            << " at step " << record_.get<string>("step").c_str()
+            << (
+                   grains == record_.get<string>("grains")
+                 ? "" : ", and the grains differ"
+               ) << "." << nl
+            << "    The input must continue from it: 'read_restart"
+            << " ${restart}' (with 'variable restart index <first-run"
+            << " file>' for the first run), and change no grain before the"
+            << " first run" << exit(FatalError);
+    }
+}
+
+
+bool Foam::particleCouplings::DEM::readFraction
+(
+    volScalarField& particleFraction
+) const
+{
+    // From a written time: the solid fraction the fluid saw then, which
+    // lags the grains' by up to an interval (the ramp continues from it)
+    IOobject io
+    (
+        particleFraction.name(),
+        mesh_.time().timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!restarted_ || !io.typeHeaderOk<volScalarField>(true))
+    {
+        return false;
+    }
+
+    const volScalarField written(io, mesh_);
+    particleFraction.primitiveFieldRef() = written.primitiveField();
+    particleFraction.correctBoundaryConditions();
+    Info<< "DEM: the fluid's particle solid fraction of time "
+        << mesh_.time().timeName() << " read (couplings every "
+        << couplingInterval_ << " steps: it lags the grains')" << endl;
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::particleCouplings::DEM::writeState()
+{
+    if (!atCoupling())
+    {
+        WarningInFunction
+            << "Time " << mesh_.time().timeName() << " is written between"
+            << " two couplings (a write not planned at the start of the"
+            << " step): the grains written are those of the last coupling,"
+            << " " << stepsSinceCoupling_ << " CFD step(s) earlier; a"
+            << " restart from it is not the continuous run" << endl;
+    }
+    writeParticles();
+    writeRestart();
+}
+
+
+Foam::dictionary Foam::particleCouplings::DEM::writeRecord() const
+{
+    return record_;
+}
+
+
+// ************************************************************************* //

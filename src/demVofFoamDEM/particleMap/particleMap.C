@@ -1,0 +1,418 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "particleMap.H"
+#include "coupledPolyPatch.H"
+#include "HashSet.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::List<Foam::vector> Foam::particleMap::cyclicShifts() const
+{
+    // Translation vectors of the cyclic patches (either side, either sign)
+    DynamicList<vector> shifts;
+    const scalar tol = 1e-9*mag(meshBb_.span());
+
+    auto addShift = [&](const vector& t)
+    {
+        if (mag(t) < tol)
+        {
+            return;
+        }
+        for (const vector& s : shifts)
+        {
+            if (mag(s - t) < tol || mag(s + t) < tol)
+            {
+                return;
+            }
+        }
+        shifts.append(t);
+    };
+
+    bool rotational = false;
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (isA<coupledPolyPatch>(pp) && pp.size())
+        {
+            const coupledPolyPatch& cpp = refCast<const coupledPolyPatch>(pp);
+            if (!cpp.parallel())
+            {
+                rotational = true;
+            }
+            else if (cpp.separated())
+            {
+                addShift(cpp.separation()[0]);
+            }
+        }
+    }
+
+    // The same set on every rank
+    List<List<vector>> allShifts(Pstream::nProcs());
+    allShifts[Pstream::myProcNo()] = shifts;
+    Pstream::gatherList(allShifts);
+    Pstream::scatterList(allShifts);
+    shifts.clear();
+    for (const List<vector>& l : allShifts)
+    {
+        for (const vector& t : l)
+        {
+            addShift(t);
+        }
+    }
+    if (returnReduce(rotational, orOp<bool>()))
+    {
+        WarningInFunction
+            << "Rotational cyclic patches: particles near them are mapped"
+            << " on this side only" << endl;
+    }
+
+    return shifts;
+}
+
+
+void Foam::particleMap::findImages()
+{
+    const List<vector> shifts(cyclicShifts());
+
+    // All combinations of -1, 0, +1 of each shift; the zero shift first
+    images_ = List<vector>(1, Zero);
+    for (const vector& t : shifts)
+    {
+        const label n = images_.size();
+        for (label i = 0; i < n; ++i)
+        {
+            images_.append(images_[i] + t);
+            images_.append(images_[i] - t);
+        }
+    }
+
+    if (shifts.size())
+    {
+        Info<< "DEM: " << shifts.size() << " periodic direction(s), shifts "
+            << shifts << endl;
+    }
+}
+
+
+bool Foam::particleMap::meets
+(
+    const boundBox& bb,
+    const point& x,
+    const scalar R
+)
+{
+    if (bb.empty())
+    {
+        return false;
+    }
+    for (direction k = 0; k < 3; ++k)
+    {
+        if (x[k] < bb.min()[k] - R || x[k] > bb.max()[k] + R)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+void Foam::particleMap::route(const pointField& x, const scalarField& d)
+{
+    const label nProcs = Pstream::nProcs();
+    List<DynamicList<label>> send(nProcs);
+    labelHashSet destinations;
+
+    forAll(x, i)
+    {
+        const scalar reach =
+            model_.reach(0.5*d[i], DeltaMax_) + SMALL*DeltaMax_;
+
+        destinations.clear();
+        for (const vector& shift : images_)
+        {
+            const point xi(x[i] + shift);
+            if (!meets(meshBb_, xi, reach))
+            {
+                continue;
+            }
+            forAll(procBb_, proci)
+            {
+                if (meets(procBb_[proci], xi, reach))
+                {
+                    destinations.insert(proci);
+                }
+            }
+        }
+
+        for (const label proci : destinations.sortedToc())
+        {
+            send[proci].append(i);
+        }
+    }
+
+    labelListList subMap(nProcs);
+    forAll(send, proci)
+    {
+        subMap[proci].transfer(send[proci]);
+    }
+
+    labelList recvSizes;
+    clockTime exchangeTimer;
+    Pstream::exchangeSizes(subMap, recvSizes);
+    exchangeTime_ += exchangeTimer.elapsedTime();
+
+    labelListList constructMap(nProcs);
+    label n = 0;
+    forAll(constructMap, proci)
+    {
+        constructMap[proci] = identity(recvSizes[proci], n);
+        n += recvSizes[proci];
+    }
+    nRemote_ = n;
+
+    map_.reset
+    (
+        new mapDistribute(n, std::move(subMap), std::move(constructMap))
+    );
+}
+
+
+Foam::vector Foam::particleMap::weigh
+(
+    const point& x,
+    const scalar d,
+    const label centreCell,
+    DynamicList<label>& allCells,
+    DynamicList<scalar>& allWeights
+) const
+{
+    const scalar r = 0.5*d;
+    const scalar R = model_.spreadRadius(r, DeltaMax_);
+    const scalar reach = model_.reach(r, DeltaMax_);
+
+    DynamicList<label>& cells = scratchCells_;
+    DynamicList<scalar>& weights = scratchWeights_;
+    allCells.clear();
+    allWeights.clear();
+
+    forAll(images_, imagei)
+    {
+        const point xi(x + images_[imagei]);
+        if (!meets(locator_.bounds(), xi, reach))
+        {
+            continue;
+        }
+
+        model_.cellWeights
+        (
+            locator_, xi, R, (imagei == 0 ? centreCell : -1), cells, weights
+        );
+
+        forAll(cells, k)
+        {
+            const label pos = allCells.find(cells[k]);
+            if (pos < 0)
+            {
+                allCells.append(cells[k]);
+                allWeights.append(weights[k]);
+            }
+            else
+            {
+                allWeights[pos] += weights[k];
+            }
+        }
+    }
+
+    // Its centre is in the mesh, or (across a periodic boundary that
+    // LIGGGHTS has not yet wrapped it over) one of its images' is
+    bool centreIn = (centreCell >= 0);
+    for (label imagei = 1; !centreIn && imagei < images_.size(); ++imagei)
+    {
+        centreIn = (locator_.findCell(x + images_[imagei], -1) >= 0);
+    }
+
+    return vector(sum(allWeights), (centreIn ? 1 : 0), 0);
+}
+
+
+void Foam::particleMap::locate
+(
+    const labelList& tag,
+    const pointField& x,
+    const scalarField& d
+)
+{
+    // What the ranks that map a particle need of it
+    pointField rx(x);
+    scalarField rd(d);
+    labelList rtag(tag);
+    distribute(rx);
+    distribute(rd);
+    distribute(rtag);
+
+    const scalarField& Vc = mesh_.V();
+    const scalar maxRatio = model_.maxDiameterRatio();
+
+    rCells_.setSize(nRemote_);
+    rWeights_.setSize(nRemote_);
+
+    // Per mapped particle: the sum of its raw weights here, and whether its
+    // centre is in this rank's mesh
+    List<vector> rFound(nRemote_, Zero);
+
+    Map<label> newLastCell(2*nRemote_ + 1);
+    label nTooLarge = 0;
+    scalar worstRatio = 0;
+
+    DynamicList<label> cells(64);
+    DynamicList<scalar> weights(64);
+
+    forAll(rx, j)
+    {
+        const auto last = lastCell_.cfind(rtag[j]);
+        const label c0 = locator_.findCell(rx[j], last.found() ? *last : -1);
+
+        if (c0 >= 0)
+        {
+            newLastCell.set(rtag[j], c0);
+
+            const scalar ratio = rd[j]/::cbrt(Vc[c0]);
+            if (ratio > maxRatio*(1 + 1e-6))
+            {
+                ++nTooLarge;
+                worstRatio = max(worstRatio, ratio);
+            }
+        }
+
+        rFound[j] = weigh(rx[j], rd[j], c0, cells, weights);
+        rCells_[j] = cells;
+        rWeights_[j] = weights;
+    }
+
+    lastCell_.transfer(newLastCell);
+
+    checkSizes(nTooLarge, worstRatio);
+    normalise(rFound);
+}
+
+
+void Foam::particleMap::checkSizes
+(
+    label nTooLarge,
+    scalar worstRatio
+) const
+{
+    const scalar maxRatio = model_.maxDiameterRatio();
+    reduce(nTooLarge, sumOp<label>());
+    if (nTooLarge)
+    {
+        reduce(worstRatio, maxOp<scalar>());
+        FatalErrorInFunction
+            << nTooLarge << " particles are too large for the void fraction"
+            << " model '" << model_.type() << "' (diameter up to "
+            << worstRatio << " cell lengths; it allows " << maxRatio
+            << ")." << nl
+            << (
+                   model_.type() == "kernel"
+                 ? "    Use a coarser mesh or smaller grains"
+                 : "    Use 'type kernel;' in the voidFraction dictionary of "
+                 + dictName_ + " (up to 4 cell lengths), or a coarser mesh"
+               ).c_str() << exit(FatalError);
+    }
+}
+
+
+void Foam::particleMap::normalise(const List<vector>& rFound)
+{
+    // Totals of every particle over the ranks; its weights renormalised.
+    // A particle whose centre no rank holds is outside the fluid mesh and
+    // gets nothing.
+    List<vector> found(rFound);
+    reverseSum(found);
+
+    found_.setSize(nLocal_);
+    forAll(found_, i)
+    {
+        found_[i] = (found[i].y() > 0 ? found[i].x() : 0);
+    }
+
+    scalarField rTotal(found_);
+    distribute(rTotal);
+
+    forAll(rWeights_, j)
+    {
+        scalarList& w = rWeights_[j];
+        if (rTotal[j] > 0)
+        {
+            for (scalar& wk : w)
+            {
+                wk /= rTotal[j];
+            }
+        }
+        else
+        {
+            rCells_[j].clear();
+            w.clear();
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::particleMap::particleMap
+(
+    const fvMesh& mesh,
+    const voidFractionModel& model,
+    const fileName& dictName
+)
+:
+    mesh_(mesh),
+    model_(model),
+    dictName_(dictName),
+    locator_(mesh),
+    procBb_(Pstream::nProcs()),
+    meshBb_(mesh.points(), true),
+    DeltaMax_(::cbrt(gMax(mesh.V().field()))),
+    images_(1, Zero),
+    map_(),
+    nLocal_(0),
+    nRemote_(0),
+    exchangeTime_(0)
+{
+    findImages();
+
+    // Every rank's mesh extent, for routing particles
+    procBb_[Pstream::myProcNo()] = locator_.bounds();
+    Pstream::gatherList(procBb_);
+    Pstream::scatterList(procBb_);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::particleMap::update
+(
+    const labelList& tag,
+    const pointField& x,
+    const scalarField& d
+)
+{
+    nLocal_ = tag.size();
+    route(x, d);
+    locate(tag, x, d);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,238 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | demVofFoam: DEM-VOF solid-liquid-gas flows
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912 and LIGGGHTS 3.8
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of demVofFoam, distributed under the terms of the
+    GNU General Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::particleMap
+
+Description
+    Where the particles of this rank (as LIGGGHTS decomposes them) lie in
+    the fluid mesh (as OpenFOAM decomposes it), and the weights of their
+    cells.
+
+    update() sends each particle to the ranks whose part of the mesh its
+    volume can reach, with its periodic images (a sparse exchange, no
+    all-to-all gather); there the void fraction model gives the weights of
+    its cells, which are normalised over all ranks.  A particle whose
+    centre no rank holds is outside the mesh: found() is 0 for it and it
+    gets no cells.
+
+    The pair average() / spread() carries values between cells and
+    particles with the same weights: the weighted average of a cell field
+    over each particle's cells (summed over the ranks), and a
+    per-particle amount spread over its cells per unit cell volume.  A
+    particle's amount spread over the mesh is therefore exactly what the
+    particle has: what the fluid receives, the particles lose.
+
+SourceFiles
+    particleMap.C
+    particleMapTemplates.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleMap_H
+#define particleMap_H
+
+#include "fvMesh.H"
+#include "volMesh.H"
+#include "cellLocator.H"
+#include "voidFractionModel.H"
+#include "mapDistribute.H"
+#include "Map.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class particleMap Declaration
+\*---------------------------------------------------------------------------*/
+
+class particleMap
+{
+    // Private Data
+
+        //- The fluid mesh
+        const fvMesh& mesh_;
+
+        //- The void fraction model: reach and weights of a particle
+        const voidFractionModel& model_;
+
+        //- Where its settings are, for messages
+        const fileName dictName_;
+
+        //- Point location on this rank
+        cellLocator locator_;
+
+        //- Every rank's mesh bounding box
+        List<boundBox> procBb_;
+
+        //- Bounding box of the whole mesh
+        boundBox meshBb_;
+
+        //- Largest cell length (global), for the spread radius
+        scalar DeltaMax_;
+
+        //- Periodic images: the zero shift first, then the shifts of the
+        //  translational cyclic patches and their combinations
+        List<vector> images_;
+
+        //- Routing: this rank's particles to the ranks that map them
+        autoPtr<mapDistribute> map_;
+
+        //- Number of this rank's particles
+        label nLocal_;
+
+        //- Number of particles mapped here (from any rank)
+        label nRemote_;
+
+        //- Cells on this rank and normalised weights of each mapped
+        //  particle
+        labelListList rCells_;
+        List<scalarList> rWeights_;
+
+        //- Cell of each particle's centre at the last update, by tag
+        Map<label> lastCell_;
+
+        //- Fraction of each particle's volume found in the mesh (0: its
+        //  centre is in no rank's mesh)
+        scalarField found_;
+
+        //- Time in communication between the ranks so far
+        mutable scalar exchangeTime_;
+
+        //- Work space of weigh()
+        mutable DynamicList<label> scratchCells_;
+        mutable DynamicList<scalar> scratchWeights_;
+
+
+    // Private Member Functions
+
+        //- The shifts of the mesh's translational cyclic patches (the same
+        //  on every rank)
+        List<vector> cyclicShifts() const;
+
+        //- The periodic images: every combination of the shifts
+        void findImages();
+
+        //- Does the ball (x, R) meet the box?
+        static bool meets(const boundBox& bb, const point& x, const scalar R);
+
+        //- Route the particles to the ranks that map them
+        void route(const pointField& x, const scalarField& d);
+
+        //- The cells and raw weights of a particle and its periodic images
+        //  on this rank; the sum of its weights and whether its centre (or
+        //  an image's) is in this rank's mesh
+        vector weigh
+        (
+            const point& x,
+            const scalar d,
+            const label centreCell,
+            DynamicList<label>& cells,
+            DynamicList<scalar>& weights
+        ) const;
+
+        //- Locate the routed particles in this mesh
+        void locate
+        (
+            const labelList& tag,
+            const pointField& x,
+            const scalarField& d
+        );
+
+        //- Stop if particles are too large for the void fraction model
+        //  (their number and largest diameter in cell lengths here)
+        void checkSizes(label nTooLarge, scalar worstRatio) const;
+
+        //- Normalise the weights by each particle's total over the ranks
+        void normalise(const List<vector>& rFound);
+
+        //- Sum over the ranks, per particle of this rank
+        template<class Type>
+        void reverseSum(List<Type>& remote) const;
+
+        //- Send per-particle values to the ranks that map them
+        template<class Type>
+        void distribute(List<Type>& local) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the mesh with the void fraction model (whose
+        //  settings are in dictName)
+        particleMap
+        (
+            const fvMesh& mesh,
+            const voidFractionModel& model,
+            const fileName& dictName
+        );
+
+        //- No copy construct
+        particleMap(const particleMap&) = delete;
+
+        //- No copy assignment
+        void operator=(const particleMap&) = delete;
+
+
+    // Member Functions
+
+        //- Route and locate this rank's particles (in tag order); stops if
+        //  a particle is too large for the void fraction model
+        void update
+        (
+            const labelList& tag,
+            const pointField& x,
+            const scalarField& d
+        );
+
+        //- Fraction of each particle's volume found in the mesh (0 for a
+        //  particle outside it)
+        const scalarField& found() const
+        {
+            return found_;
+        }
+
+        //- The weighted average of a cell field over each particle's
+        //  cells
+        template<class Type>
+        tmp<Field<Type>> average(const UList<Type>& cellValues) const;
+
+        //- Per-particle amounts spread over their cells, per unit cell
+        //  volume
+        template<class Type>
+        tmp<Field<Type>> spread(const UList<Type>& amounts) const;
+
+        //- Time in communication between the ranks so far
+        scalar exchangeTime() const
+        {
+            return exchangeTime_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "particleMapTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
