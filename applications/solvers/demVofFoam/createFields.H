@@ -27,7 +27,7 @@ volVectorField U
 );
 
 // Static solid, particles, void fraction eps and the momentum exchange
-solidPhase solids(mesh);
+demVof::solidPhase solids(mesh);
 const volScalarField& eps = solids.voidFraction();
 
 // Fluid-volume flux phi = eps_f (U_f & S_f), read if present
@@ -194,7 +194,7 @@ volScalarField mu
     mixture.mu()
 );
 
-const fluidState fluid{U, rho, mu, gradp, alpha1, g.value()};
+const demVof::fluidState fluid{U, rho, mu, gradp, alpha1, g.value()};
 
 #include "createFvOptions.H"
 

@@ -53,6 +53,7 @@ Description
 #include "reconstruct.H"
 #include "voidFractionLevels.H"
 #include "IFstream.H"
+#include "processMemory.H"
 #include "stopSignals.H"
 #include "demVofTime.H"
 

@@ -20,17 +20,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace particleCouplings
 {
     defineTypeNameAndDebug(DEM, 0);
     addToRunTimeSelectionTable(particleCoupling, DEM, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::fileName Foam::particleCouplings::DEM::readSettings
+Foam::fileName Foam::demVof::particleCouplings::DEM::readSettings
 (
     const dictionary& couplingDict
 )
@@ -86,7 +89,7 @@ Foam::fileName Foam::particleCouplings::DEM::readSettings
 }
 
 
-void Foam::particleCouplings::DEM::selectModels
+void Foam::demVof::particleCouplings::DEM::selectModels
 (
     const dictionary& couplingDict
 )
@@ -123,7 +126,10 @@ void Foam::particleCouplings::DEM::selectModels
 }
 
 
-void Foam::particleCouplings::DEM::startLIGGGHTS(const fileName& inputPath)
+void Foam::demVof::particleCouplings::DEM::startLIGGGHTS
+(
+    const fileName& inputPath
+)
 {
     // LIGGGHTS, with the case's DEM input; from a written time, its
     // LIGGGHTS restart (checked against the time's completion record) is
@@ -164,7 +170,7 @@ void Foam::particleCouplings::DEM::startLIGGGHTS(const fileName& inputPath)
 }
 
 
-void Foam::particleCouplings::DEM::checkInput() const
+void Foam::demVof::particleCouplings::DEM::checkInput() const
 {
     const fileName where(input_);
 
@@ -193,7 +199,7 @@ void Foam::particleCouplings::DEM::checkInput() const
 }
 
 
-void Foam::particleCouplings::DEM::checkTimeStep() const
+void Foam::demVof::particleCouplings::DEM::checkTimeStep() const
 {
     const fileName where(input_);
     const Time& runTime = mesh_.time();
@@ -243,7 +249,7 @@ void Foam::particleCouplings::DEM::checkTimeStep() const
 }
 
 
-void Foam::particleCouplings::DEM::checkResponseTime() const
+void Foam::demVof::particleCouplings::DEM::checkResponseTime() const
 {
     // The fluid force on a grain is computed from its velocity at the
     // coupling and held over the coupling interval T: explicit in the
@@ -281,7 +287,7 @@ void Foam::particleCouplings::DEM::checkResponseTime() const
 }
 
 
-void Foam::particleCouplings::DEM::advanceDEM()
+void Foam::demVof::particleCouplings::DEM::advanceDEM()
 {
     // The fluid force of the interval (its mean over the interval) was
     // handed over at its last step
@@ -325,7 +331,7 @@ void Foam::particleCouplings::DEM::advanceDEM()
 }
 
 
-void Foam::particleCouplings::DEM::updateParticles(const bool first)
+void Foam::demVof::particleCouplings::DEM::updateParticles(const bool first)
 {
     // The new particles, routed and mapped; those LIGGGHTS deleted itself
     // counted
@@ -350,7 +356,10 @@ void Foam::particleCouplings::DEM::updateParticles(const bool first)
 }
 
 
-void Foam::particleCouplings::DEM::ramp(volScalarField& particleFraction)
+void Foam::demVof::particleCouplings::DEM::ramp
+(
+    volScalarField& particleFraction
+)
 {
     const scalar dt = mesh_.time().deltaTValue();
 
@@ -376,7 +385,7 @@ void Foam::particleCouplings::DEM::ramp(volScalarField& particleFraction)
 }
 
 
-void Foam::particleCouplings::DEM::setFraction
+void Foam::demVof::particleCouplings::DEM::setFraction
 (
     volScalarField& particleFraction,
     const bool first
@@ -402,7 +411,7 @@ void Foam::particleCouplings::DEM::setFraction
 }
 
 
-void Foam::particleCouplings::DEM::fluidAtParticles
+void Foam::demVof::particleCouplings::DEM::fluidAtParticles
 (
     const fluidState& fluid,
     const volScalarField& epsP
@@ -440,7 +449,7 @@ void Foam::particleCouplings::DEM::fluidAtParticles
 }
 
 
-Foam::tmp<Foam::vectorField> Foam::particleCouplings::DEM::fluidForce
+Foam::tmp<Foam::vectorField> Foam::demVof::particleCouplings::DEM::fluidForce
 (
     const fluidState& fluid
 )
@@ -489,7 +498,7 @@ Foam::tmp<Foam::vectorField> Foam::particleCouplings::DEM::fluidForce
 }
 
 
-void Foam::particleCouplings::DEM::holdForce(const vectorField& F)
+void Foam::demVof::particleCouplings::DEM::holdForce(const vectorField& F)
 {
     const Time& runTime = mesh_.time();
     if (runTime.timeIndex() == runTime.startTimeIndex())
@@ -519,7 +528,7 @@ void Foam::particleCouplings::DEM::holdForce(const vectorField& F)
 }
 
 
-void Foam::particleCouplings::DEM::handOver()
+void Foam::demVof::particleCouplings::DEM::handOver()
 {
     if (impulseTime_ > 0)
     {
@@ -535,7 +544,7 @@ void Foam::particleCouplings::DEM::handOver()
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleCouplings::DEM::DEM
+Foam::demVof::particleCouplings::DEM::DEM
 (
     const fvMesh& mesh,
     const dictionary& couplingDict
@@ -591,7 +600,7 @@ Foam::particleCouplings::DEM::DEM
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::particleCouplings::DEM::constrainDeltaT
+Foam::scalar Foam::demVof::particleCouplings::DEM::constrainDeltaT
 (
     const scalar deltaT
 ) const
@@ -636,20 +645,23 @@ Foam::scalar Foam::particleCouplings::DEM::constrainDeltaT
 }
 
 
-bool Foam::particleCouplings::DEM::atCoupling() const
+bool Foam::demVof::particleCouplings::DEM::atCoupling() const
 {
     return !started_ || (coupleNext_ && stepsSinceCoupling_ == 0);
 }
 
 
-void Foam::particleCouplings::DEM::endInterval()
+void Foam::demVof::particleCouplings::DEM::endInterval()
 {
     handOver();
     endNext_ = true;
 }
 
 
-void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
+void Foam::demVof::particleCouplings::DEM::advance
+(
+    volScalarField& particleFraction
+)
 {
     clockTime timer;
 
@@ -700,7 +712,7 @@ void Foam::particleCouplings::DEM::advance(volScalarField& particleFraction)
 }
 
 
-void Foam::particleCouplings::DEM::setExchange
+void Foam::demVof::particleCouplings::DEM::setExchange
 (
     const fluidState& fluid,
     const volScalarField& epsP,
@@ -734,7 +746,7 @@ void Foam::particleCouplings::DEM::setExchange
 }
 
 
-void Foam::particleCouplings::DEM::afterFluidSolve
+void Foam::demVof::particleCouplings::DEM::afterFluidSolve
 (
     const fluidState& fluid,
     const volScalarField& epsP,

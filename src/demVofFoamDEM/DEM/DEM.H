@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::particleCouplings::DEM
+    Foam::demVof::particleCouplings::DEM
 
 Description
     Grains from LIGGGHTS (DEM), in the same process and MPI communicator as
@@ -79,6 +79,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 namespace particleCouplings
 {
@@ -246,6 +248,9 @@ class DEM
         //- postProcessing/DEM/<start time>/momentum.dat (master)
         autoPtr<OFstream> budgetFile_;
 
+        //- postProcessing/DEM/<start time>/coupling.dat (master)
+        autoPtr<OFstream> couplingFile_;
+
 
 
         //- What the last write of the state wrote (for the completion
@@ -372,13 +377,14 @@ class DEM
             //  just done (lastRun_)
             void writeBudget();
 
-            //- The coupling's log lines: counts, exchange totals, timers
+            //- The coupling's log lines and its line of coupling.dat:
+            //  counts, exchange totals, timers
             void report
             (
                 const vectorField& F,
                 const volScalarField& epsP,
                 const vector& dragFluid
-            ) const;
+            );
 
             //- Write the particles as VTK, and the series of those written
             void writeParticles() const;
@@ -447,6 +453,12 @@ public:
             return true;
         }
 
+        //- The void fraction model checks its dictionary itself
+        virtual wordList voidFractionKeywords() const
+        {
+            return wordList();
+        }
+
         virtual bool constrainsDeltaT() const
         {
             return true;
@@ -493,6 +505,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace particleCouplings
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -29,6 +29,8 @@ Description
 
 namespace Foam
 {
+namespace demVof
+{
 namespace particleCouplings
 {
 
@@ -78,6 +80,7 @@ public:
 };
 
 } // End namespace particleCouplings
+} // End namespace demVof
 } // End namespace Foam
 
 
@@ -154,13 +157,13 @@ void writeVtkVectors
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::particleCouplings::DEM::startWriter()
+void Foam::demVof::particleCouplings::DEM::startWriter()
 {
     writer_.reset(new DEMstateWriter(mesh_, *this));
 }
 
 
-Foam::autoPtr<Foam::OFstream> Foam::particleCouplings::DEM::openData
+Foam::autoPtr<Foam::OFstream> Foam::demVof::particleCouplings::DEM::openData
 (
     const word& name,
     const string& header
@@ -181,7 +184,7 @@ Foam::autoPtr<Foam::OFstream> Foam::particleCouplings::DEM::openData
 }
 
 
-void Foam::particleCouplings::DEM::checkData(const OFstream& os)
+void Foam::demVof::particleCouplings::DEM::checkData(const OFstream& os)
 {
     if (!os.good())
     {
@@ -192,7 +195,7 @@ void Foam::particleCouplings::DEM::checkData(const OFstream& os)
 }
 
 
-void Foam::particleCouplings::DEM::writeRemoved
+void Foam::demVof::particleCouplings::DEM::writeRemoved
 (
     const int64_t step,
     const labelList& tags
@@ -224,7 +227,7 @@ void Foam::particleCouplings::DEM::writeRemoved
 }
 
 
-void Foam::particleCouplings::DEM::writeBudget()
+void Foam::demVof::particleCouplings::DEM::writeBudget()
 {
     // What LIGGGHTS did over the run against what it was given: the
     // grains' change of momentum (their velocities before and after)
@@ -263,18 +266,20 @@ void Foam::particleCouplings::DEM::writeBudget()
 }
 
 
-void Foam::particleCouplings::DEM::report
+void Foam::demVof::particleCouplings::DEM::report
 (
     const vectorField& F,
     const volScalarField& epsP,
     const vector& dragFluid
-) const
+)
 {
     // Momentum balance of the exchange: the fluid received, through Ksl
     // and KslUp, the drag reversed plus last step's explicit reaction
     const vector dragParticles = gSum(Fdrag_);
     const vector totalParticles = gSum(F);
-    const scalar scale = max(mag(dragParticles), VSMALL);
+    const scalar balance =
+        mag(dragParticles + dragFluid)/max(mag(dragParticles), VSMALL);
+    const scalar minEpsP = gMin(epsP.primitiveField());
 
     Info<< "DEM coupling: " << nGlobal_ << " particles";
     if (nLost_)
@@ -285,19 +290,44 @@ void Foam::particleCouplings::DEM::report
     {
         Info<< ", " << nRemoved_ << " removed after leaving the mesh";
     }
-    Info<< ", min(eps_p) " << gMin(epsP.primitiveField()) << nl
+    Info<< ", min(eps_p) " << minEpsP << nl
         << "    fluid force on particles " << totalParticles
         << " N, drag " << dragParticles << " N" << nl
         << "    drag on the fluid " << dragFluid
-        << " N, balance |particles + fluid|/|drag| = "
-        << mag(dragParticles + dragFluid)/scale << nl
+        << " N, balance |particles + fluid|/|drag| = " << balance << nl
         << "    time: DEM " << timeDEM_ << " s, mapping " << timeMap_
         << " s, forces " << timeForces_ << " s, exchange "
         << exchangeTime() << " s, fluid " << timeFluid_ << " s" << endl;
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+    if (!couplingFile_.valid())
+    {
+        couplingFile_ = openData
+        (
+            "coupling.dat",
+            "# Every CFD step of the coupling: grains (in the mesh, outside"
+            " it, removed so far), min(eps_p), the fluid force on the grains"
+            " and its drag part [N], the drag the fluid received [N],"
+            " |drag + fluid|/|drag|, wall-clock times [s]\n"
+            "# Time\tgrains\toutside\tremoved\tmin(eps_p)\tF_particles"
+            "\tdrag_particles\tdrag_fluid\tbalance\tDEM\tmapping\tforces"
+            "\texchange\tfluid"
+        );
+    }
+    OFstream& os = *couplingFile_;
+    os  << mesh_.time().value() << tab << nGlobal_ << tab << nLost_
+        << tab << nRemoved_ << tab << minEpsP << tab << totalParticles
+        << tab << dragParticles << tab << dragFluid << tab << balance
+        << tab << timeDEM_ << tab << timeMap_ << tab << timeForces_
+        << tab << exchangeTime() << tab << timeFluid_ << endl;
+    checkData(os);
 }
 
 
-Foam::fileName Foam::particleCouplings::DEM::caseRoot() const
+Foam::fileName Foam::demVof::particleCouplings::DEM::caseRoot() const
 {
     // A serial case directory may be named processor..., which OpenFOAM
     // would take for a part of a parallel case
@@ -306,7 +336,10 @@ Foam::fileName Foam::particleCouplings::DEM::caseRoot() const
 }
 
 
-Foam::word Foam::particleCouplings::DEM::fileDigest(const fileName& file)
+Foam::word Foam::demVof::particleCouplings::DEM::fileDigest
+(
+    const fileName& file
+)
 {
     std::ifstream is(file.c_str(), std::ios::binary);
     SHA1 sha;
@@ -320,7 +353,7 @@ Foam::word Foam::particleCouplings::DEM::fileDigest(const fileName& file)
 }
 
 
-Foam::word Foam::particleCouplings::DEM::grainsDigest() const
+Foam::word Foam::demVof::particleCouplings::DEM::grainsDigest() const
 {
     // LIGGGHTS' grains as it holds them now (all ranks), in tag order:
     // tags, positions and velocities, bit for bit
@@ -354,7 +387,7 @@ Foam::word Foam::particleCouplings::DEM::grainsDigest() const
 }
 
 
-void Foam::particleCouplings::DEM::writeRestart()
+void Foam::demVof::particleCouplings::DEM::writeRestart()
 {
     // In the time directory's uniform/ (of the master in parallel), so
     // that purgeWrite removes it with the fields and reconstructPar and
@@ -405,7 +438,7 @@ void Foam::particleCouplings::DEM::writeRestart()
 }
 
 
-void Foam::particleCouplings::DEM::writeParticles() const
+void Foam::demVof::particleCouplings::DEM::writeParticles() const
 {
     const labelList tag(gathered(tag_));
     const pointField x(gathered(x_));
@@ -466,7 +499,10 @@ void Foam::particleCouplings::DEM::writeParticles() const
 }
 
 
-void Foam::particleCouplings::DEM::writeSeries(const fileName& dir) const
+void Foam::demVof::particleCouplings::DEM::writeSeries
+(
+    const fileName& dir
+) const
 {
     // ParaView's time series of every particle file written so far (by
     // this run or earlier ones), next to them
@@ -504,7 +540,7 @@ void Foam::particleCouplings::DEM::writeSeries(const fileName& dir) const
 }
 
 
-Foam::fileName Foam::particleCouplings::DEM::findRestart()
+Foam::fileName Foam::demVof::particleCouplings::DEM::findRestart()
 {
     const Time& runTime = mesh_.time();
     const fileName timeDir(runTime.timePath());
@@ -546,7 +582,7 @@ Foam::fileName Foam::particleCouplings::DEM::findRestart()
 }
 
 
-void Foam::particleCouplings::DEM::checkRestartFile
+void Foam::demVof::particleCouplings::DEM::checkRestartFile
 (
     const fileName& file,
     const dictionary& rec,
@@ -587,7 +623,7 @@ void Foam::particleCouplings::DEM::checkRestartFile
 }
 
 
-void Foam::particleCouplings::DEM::checkRestarted
+void Foam::demVof::particleCouplings::DEM::checkRestarted
 (
     const fileName& restart
 ) const
@@ -622,7 +658,7 @@ void Foam::particleCouplings::DEM::checkRestarted
 }
 
 
-bool Foam::particleCouplings::DEM::readFraction
+bool Foam::demVof::particleCouplings::DEM::readFraction
 (
     volScalarField& particleFraction
 ) const
@@ -655,7 +691,7 @@ bool Foam::particleCouplings::DEM::readFraction
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::particleCouplings::DEM::writeState()
+void Foam::demVof::particleCouplings::DEM::writeState()
 {
     if (!atCoupling())
     {
@@ -671,7 +707,7 @@ void Foam::particleCouplings::DEM::writeState()
 }
 
 
-Foam::dictionary Foam::particleCouplings::DEM::writeRecord() const
+Foam::dictionary Foam::demVof::particleCouplings::DEM::writeRecord() const
 {
     return record_;
 }

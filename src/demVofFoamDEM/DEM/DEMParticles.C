@@ -20,7 +20,7 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::particleCouplings::DEM::readParticles()
+void Foam::demVof::particleCouplings::DEM::readParticles()
 {
     dem_->localParticles(tag_, x_, Up_, d_, rhoP_);
 
@@ -52,7 +52,7 @@ void Foam::particleCouplings::DEM::readParticles()
 }
 
 
-void Foam::particleCouplings::DEM::checkParticles() const
+void Foam::demVof::particleCouplings::DEM::checkParticles() const
 {
     // Non-physical particles are an input error (all ranks agree)
     label nBad = 0;
@@ -109,7 +109,7 @@ void Foam::particleCouplings::DEM::checkParticles() const
 }
 
 
-void Foam::particleCouplings::DEM::mapParticles()
+void Foam::demVof::particleCouplings::DEM::mapParticles()
 {
     map_->update(tag_, x_, d_);
 
@@ -141,7 +141,7 @@ void Foam::particleCouplings::DEM::mapParticles()
 }
 
 
-void Foam::particleCouplings::DEM::pushFluidForce(const vectorField& F)
+void Foam::demVof::particleCouplings::DEM::pushFluidForce(const vectorField& F)
 {
     vectorField Flmp(F.size());
     forAll(lmpIndex_, i)
@@ -152,7 +152,7 @@ void Foam::particleCouplings::DEM::pushFluidForce(const vectorField& F)
 }
 
 
-void Foam::particleCouplings::DEM::removeLost()
+void Foam::demVof::particleCouplings::DEM::removeLost()
 {
     DynamicList<label> lost;
     const scalarField& found = map_->found();
@@ -189,13 +189,13 @@ void Foam::particleCouplings::DEM::removeLost()
 }
 
 
-Foam::scalar Foam::particleCouplings::DEM::exchangeTime() const
+Foam::scalar Foam::demVof::particleCouplings::DEM::exchangeTime() const
 {
     return map_->exchangeTime() - exchangeStart_;
 }
 
 
-void Foam::particleCouplings::DEM::countVanished
+void Foam::demVof::particleCouplings::DEM::countVanished
 (
     const label nBefore,
     const label maxTagBefore
@@ -226,8 +226,8 @@ void Foam::particleCouplings::DEM::countVanished
 }
 
 
-Foam::particleCouplings::DEM::grainMomentum
-Foam::particleCouplings::DEM::momentum() const
+Foam::demVof::particleCouplings::DEM::grainMomentum
+Foam::demVof::particleCouplings::DEM::momentum() const
 {
     vector P(Zero);
     scalar M = 0;

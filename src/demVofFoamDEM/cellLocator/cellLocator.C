@@ -12,10 +12,11 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cellLocator.H"
+#include "cellBoxes.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::label Foam::cellLocator::bin(const point& p) const
+Foam::label Foam::demVof::cellLocator::bin(const point& p) const
 {
     label idx[3];
     for (direction k = 0; k < 3; ++k)
@@ -31,7 +32,7 @@ Foam::label Foam::cellLocator::bin(const point& p) const
 }
 
 
-bool Foam::cellLocator::inCell(const point& p, const label celli) const
+bool Foam::demVof::cellLocator::inCell(const point& p, const label celli) const
 {
     const boundBox& cbb = cellBb_[celli];
     if (!cbb.contains(p))
@@ -46,9 +47,83 @@ bool Foam::cellLocator::inCell(const point& p, const label celli) const
 }
 
 
+void Foam::demVof::cellLocator::sizeBins()
+{
+    // About one cell per bin, along each direction in proportion to the
+    // mean cell extent
+    const vector span = bb_.span();
+    vector meanCell(Zero);
+    for (const boundBox& cbb : cellBb_)
+    {
+        meanCell += cbb.span();
+    }
+    meanCell /= mesh_.nCells();
+
+    for (direction k = 0; k < 3; ++k)
+    {
+        nBins_[k] = max(label(1), label(span[k]/max(meanCell[k], VSMALL)));
+        binSize_[k] = max(span[k], VSMALL)/nBins_[k];
+    }
+}
+
+
+Foam::labelList Foam::demVof::cellLocator::binsOf
+(
+    const boundBox& cbb
+) const
+{
+    label lo[3], hi[3];
+    for (direction k = 0; k < 3; ++k)
+    {
+        lo[k] = label((cbb.min()[k] - bb_.min()[k])/binSize_[k]);
+        hi[k] = label((cbb.max()[k] - bb_.min()[k])/binSize_[k]);
+        lo[k] = max(label(0), min(lo[k], nBins_[k] - 1));
+        hi[k] = max(label(0), min(hi[k], nBins_[k] - 1));
+    }
+
+    labelList bins
+    (
+        (hi[0] - lo[0] + 1)*(hi[1] - lo[1] + 1)*(hi[2] - lo[2] + 1)
+    );
+    label n = 0;
+    for (label k = lo[2]; k <= hi[2]; ++k)
+    for (label j = lo[1]; j <= hi[1]; ++j)
+    for (label i = lo[0]; i <= hi[0]; ++i)
+    {
+        bins[n++] = i + nBins_[0]*(j + nBins_[1]*k);
+    }
+    return bins;
+}
+
+
+void Foam::demVof::cellLocator::fillBins()
+{
+    // Count, then fill
+    const label nBins = nBins_[0]*nBins_[1]*nBins_[2];
+    labelList nPerBin(nBins, Zero);
+    for (const boundBox& cbb : cellBb_)
+    {
+        for (const label b : binsOf(cbb))
+        {
+            ++nPerBin[b];
+        }
+    }
+
+    binCells_.setSize(nPerBin);
+    labelList fill(nBins, Zero);
+    forAll(cellBb_, celli)
+    {
+        for (const label b : binsOf(cellBb_[celli]))
+        {
+            binCells_[b][fill[b]++] = celli;
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::cellLocator::cellLocator(const polyMesh& mesh)
+Foam::demVof::cellLocator::cellLocator(const polyMesh& mesh)
 :
     mesh_(mesh),
     cellBb_(mesh.nCells()),
@@ -62,13 +137,9 @@ Foam::cellLocator::cellLocator(const polyMesh& mesh)
 {
     const scalarField& V = mesh.cellVolumes();
 
+    cellBb_ = demVof::cellBoxes(mesh);
     forAll(cellBb_, celli)
     {
-        cellBb_[celli] = boundBox
-        (
-            mesh.cells()[celli].points(mesh.faces(), mesh.points()),
-            false
-        );
         const vector span = cellBb_[celli].span();
         const scalar bbVol = span.x()*span.y()*span.z();
         isBox_[celli] = (mag(bbVol - V[celli]) <= 1e-10*bbVol);
@@ -90,71 +161,14 @@ Foam::cellLocator::cellLocator(const polyMesh& mesh)
     }
 
     bb_ = boundBox(mesh.points(), false);
-    const vector span = bb_.span();
-
-    // About one cell per bin, along each direction in proportion to the
-    // mean cell extent
-    vector meanCell(Zero);
-    for (const boundBox& cbb : cellBb_)
-    {
-        meanCell += cbb.span();
-    }
-    meanCell /= mesh.nCells();
-
-    for (direction k = 0; k < 3; ++k)
-    {
-        nBins_[k] = max(label(1), label(span[k]/max(meanCell[k], VSMALL)));
-        binSize_[k] = max(span[k], VSMALL)/nBins_[k];
-    }
-
-    // Count, then fill
-    const label nBins = nBins_[0]*nBins_[1]*nBins_[2];
-    labelList nPerBin(nBins, Zero);
-
-    auto range = [&](const boundBox& cbb, label lo[3], label hi[3])
-    {
-        for (direction k = 0; k < 3; ++k)
-        {
-            lo[k] = label((cbb.min()[k] - bb_.min()[k])/binSize_[k]);
-            hi[k] = label((cbb.max()[k] - bb_.min()[k])/binSize_[k]);
-            lo[k] = max(label(0), min(lo[k], nBins_[k] - 1));
-            hi[k] = max(label(0), min(hi[k], nBins_[k] - 1));
-        }
-    };
-
-    forAll(cellBb_, celli)
-    {
-        label lo[3], hi[3];
-        range(cellBb_[celli], lo, hi);
-        for (label k = lo[2]; k <= hi[2]; ++k)
-        for (label j = lo[1]; j <= hi[1]; ++j)
-        for (label i = lo[0]; i <= hi[0]; ++i)
-        {
-            ++nPerBin[i + nBins_[0]*(j + nBins_[1]*k)];
-        }
-    }
-
-    binCells_.setSize(nPerBin);
-    labelList fill(nBins, Zero);
-
-    forAll(cellBb_, celli)
-    {
-        label lo[3], hi[3];
-        range(cellBb_[celli], lo, hi);
-        for (label k = lo[2]; k <= hi[2]; ++k)
-        for (label j = lo[1]; j <= hi[1]; ++j)
-        for (label i = lo[0]; i <= hi[0]; ++i)
-        {
-            const label b = i + nBins_[0]*(j + nBins_[1]*k);
-            binCells_[b][fill[b]++] = celli;
-        }
-    }
+    sizeBins();
+    fillBins();
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::cellLocator::findCell
+Foam::label Foam::demVof::cellLocator::findCell
 (
     const point& p,
     const label seed
@@ -183,7 +197,7 @@ Foam::label Foam::cellLocator::findCell
 }
 
 
-void Foam::cellLocator::cellsNear
+void Foam::demVof::cellLocator::cellsNear
 (
     const point& p,
     const scalar R,

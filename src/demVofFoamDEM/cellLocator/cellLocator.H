@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::cellLocator
+    Foam::demVof::cellLocator
 
 Description
     Finds the cell of this rank's mesh that holds a point in constant time:
@@ -35,6 +35,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 
 /*---------------------------------------------------------------------------*\
@@ -68,6 +70,15 @@ class cellLocator
 
 
     // Private Member Functions
+
+        //- Bins of about one cell each over the mesh's bounding box
+        void sizeBins();
+
+        //- The bins a cell's bounding box meets
+        labelList binsOf(const boundBox& cbb) const;
+
+        //- List the cells of every bin
+        void fillBins();
 
         //- Bin index of a point, -1 outside
         label bin(const point& p) const;
@@ -125,6 +136,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -132,7 +132,7 @@ void watchOutput()
 
 void atExitReport()
 {
-    Foam::liggghtsWrapper::reportAbort();
+    Foam::demVof::liggghtsWrapper::reportAbort();
 }
 
 LAMMPS_NS::LAMMPS* asLmp(void* p)
@@ -154,6 +154,38 @@ LAMMPS_NS::Fix* dragForceFix(LAMMPS_NS::LAMMPS* lmp)
     (
         "dragforce", "property/atom", "vector", 0, 0, "demVofFoam", false
     );
+}
+
+// LIGGGHTS' own lines from the first starting with ERROR on, from a
+// screen file (printable characters only, at most 20 lines, indented)
+std::string screenErrors(const std::string& screen)
+{
+    std::string message;
+    std::ifstream in(screen.c_str());
+    std::string line;
+    bool keep = false;
+    int nLines = 0;
+    while (std::getline(in, line) && nLines < 20)
+    {
+        if (line.compare(0, 5, "ERROR") == 0)
+        {
+            keep = true;
+        }
+        if (keep)
+        {
+            std::string clean;
+            for (const char c : line)
+            {
+                if (std::isprint(static_cast<unsigned char>(c)))
+                {
+                    clean += c;
+                }
+            }
+            message += "    " + clean + "\n";
+            ++nLines;
+        }
+    }
+    return message;
 }
 
 } // End anonymous namespace
@@ -183,14 +215,14 @@ extern "C" int fclose(FILE* fp)
 // directly; PMPI_Abort is the MPI profiling interface's real call.)
 extern "C" int MPI_Abort(MPI_Comm comm, int errorcode)
 {
-    Foam::liggghtsWrapper::reportAbort();
+    Foam::demVof::liggghtsWrapper::reportAbort();
     return PMPI_Abort(comm, errorcode);
 }
 
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
 
-void Foam::liggghtsWrapper::reportAbort()
+void Foam::demVof::liggghtsWrapper::reportAbort()
 {
     if (!insideLiggghts || reported)
     {
@@ -201,33 +233,7 @@ void Foam::liggghtsWrapper::reportAbort()
     // LIGGGHTS' screen and log are buffered: flush every stream first
     std::fflush(nullptr);
 
-    // LIGGGHTS' own lines starting with ERROR, from this rank's screen
-    // (printable characters only, at most 20 lines)
-    std::string message;
-    std::ifstream in(currentScreen.c_str());
-    std::string line;
-    bool keep = false;
-    int nLines = 0;
-    while (std::getline(in, line) && nLines < 20)
-    {
-        if (line.compare(0, 5, "ERROR") == 0)
-        {
-            keep = true;
-        }
-        if (keep)
-        {
-            std::string clean;
-            for (const char c : line)
-            {
-                if (std::isprint(static_cast<unsigned char>(c)))
-                {
-                    clean += c;
-                }
-            }
-            message += "    " + clean + "\n";
-            ++nLines;
-        }
-    }
+    std::string message(screenErrors(currentScreen));
     if (message.empty())
     {
         message =
@@ -261,7 +267,7 @@ void Foam::liggghtsWrapper::reportAbort()
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::liggghtsWrapper::enter(const string& what) const
+void Foam::demVof::liggghtsWrapper::enter(const string& what) const
 {
     currentCall = what;
     currentInput = input_;
@@ -271,16 +277,52 @@ void Foam::liggghtsWrapper::enter(const string& what) const
 }
 
 
-void Foam::liggghtsWrapper::leave() const
+void Foam::demVof::liggghtsWrapper::leave() const
 {
     insideLiggghts = false;
     std::fflush(asLmp(lmp_)->screen);
 }
 
 
+std::vector<std::string> Foam::demVof::liggghtsWrapper::arguments
+(
+    const List<Pair<string>>& variables
+) const
+{
+    // LIGGGHTS' command line: the log, no screen (each rank's screen goes
+    // to a file), the input echoed to the log, the index variables
+    std::vector<std::string> argStrings
+    {
+        "liggghts", "-log", std::string(logFile_), "-screen", "none",
+        "-echo", "log"
+    };
+    for (const Pair<string>& v : variables)
+    {
+        argStrings.push_back("-var");
+        argStrings.push_back(v.first());
+        argStrings.push_back(v.second());
+    }
+    return argStrings;
+}
+
+
+void Foam::demVof::liggghtsWrapper::checkWritable(const fileName& f)
+{
+    FILE* probe = std::fopen(f.c_str(), "a");
+    const bool ok = probe && std::fclose(probe) == 0;
+    if (!ok)
+    {
+        FatalErrorInFunction
+            << "Cannot write LIGGGHTS' log " << f << " (keyword 'log' of"
+            << " the DEM dictionary in constant/couplingProperties):"
+            << " is the case directory writable?" << exit(FatalError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::liggghtsWrapper::liggghtsWrapper
+Foam::demVof::liggghtsWrapper::liggghtsWrapper
 (
     const fileName& logFile,
     const List<Pair<string>>& variables
@@ -314,19 +356,8 @@ Foam::liggghtsWrapper::liggghtsWrapper
 
     // The log and the screen must be writable (a read-only case, a full
     // disk): LIGGGHTS would stop without a word
-    {
-        mkDir(logFile_.path());
-        const fileName& f = (rank == 0 ? logFile_ : screenFile_);
-        FILE* probe = std::fopen(f.c_str(), "a");
-        const bool ok = probe && std::fclose(probe) == 0;
-        if (!ok)
-        {
-            FatalErrorInFunction
-                << "Cannot write LIGGGHTS' log " << f << " (keyword 'log' of"
-                << " the DEM dictionary in constant/couplingProperties):"
-                << " is the case directory writable?" << exit(FatalError);
-        }
-    }
+    mkDir(logFile_.path());
+    checkWritable(rank == 0 ? logFile_ : screenFile_);
 
     currentLog = (rank == 0 ? std::string(logFile_) : std::string());
     currentScreen = screenFile_;
@@ -339,17 +370,7 @@ Foam::liggghtsWrapper::liggghtsWrapper
         watching = true;
     }
 
-    std::vector<std::string> argStrings
-    {
-        "liggghts", "-log", std::string(logFile_), "-screen", "none",
-        "-echo", "log"
-    };
-    for (const Pair<string>& v : variables)
-    {
-        argStrings.push_back("-var");
-        argStrings.push_back(v.first());
-        argStrings.push_back(v.second());
-    }
+    std::vector<std::string> argStrings(arguments(variables));
     std::vector<char*> args;
     for (std::string& a : argStrings)
     {
@@ -370,7 +391,7 @@ Foam::liggghtsWrapper::liggghtsWrapper
 
 // * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
 
-Foam::liggghtsWrapper::~liggghtsWrapper()
+Foam::demVof::liggghtsWrapper::~liggghtsWrapper()
 {
     if (lmp_)
     {
@@ -400,7 +421,7 @@ Foam::liggghtsWrapper::~liggghtsWrapper()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::liggghtsWrapper::runFile(const fileName& input)
+void Foam::demVof::liggghtsWrapper::runFile(const fileName& input)
 {
     input_ = input;
     enter("the DEM input script");
@@ -409,7 +430,7 @@ void Foam::liggghtsWrapper::runFile(const fileName& input)
 }
 
 
-void Foam::liggghtsWrapper::command(const string& cmd)
+void Foam::demVof::liggghtsWrapper::command(const string& cmd)
 {
     enter("the command '" + cmd + "'");
     lammps_command(lmp_, const_cast<char*>(cmd.c_str()));
@@ -417,7 +438,7 @@ void Foam::liggghtsWrapper::command(const string& cmd)
 }
 
 
-void Foam::liggghtsWrapper::advance(const label nSteps)
+void Foam::demVof::liggghtsWrapper::advance(const label nSteps)
 {
     if (nSteps > 0)
     {
@@ -434,7 +455,7 @@ void Foam::liggghtsWrapper::advance(const label nSteps)
 }
 
 
-bool Foam::liggghtsWrapper::writeRestart(const fileName& file)
+bool Foam::demVof::liggghtsWrapper::writeRestart(const fileName& file)
 {
     closeFailed = false;
     watchCloses = true;
@@ -448,7 +469,7 @@ bool Foam::liggghtsWrapper::writeRestart(const fileName& file)
 }
 
 
-void Foam::liggghtsWrapper::deleteParticles(const labelList& tags)
+void Foam::demVof::liggghtsWrapper::deleteParticles(const labelList& tags)
 {
     if (tags.empty())
     {
@@ -469,7 +490,7 @@ void Foam::liggghtsWrapper::deleteParticles(const labelList& tags)
 }
 
 
-Foam::label Foam::liggghtsWrapper::quietCoupling()
+Foam::label Foam::demVof::liggghtsWrapper::quietCoupling()
 {
     LAMMPS_NS::FixCfdCoupling* fix = couplingFix(asLmp(lmp_));
     if (!fix)
@@ -483,45 +504,45 @@ Foam::label Foam::liggghtsWrapper::quietCoupling()
 }
 
 
-Foam::scalar Foam::liggghtsWrapper::timeStep() const
+Foam::scalar Foam::demVof::liggghtsWrapper::timeStep() const
 {
     return asLmp(lmp_)->update->dt;
 }
 
 
-int64_t Foam::liggghtsWrapper::step() const
+int64_t Foam::demVof::liggghtsWrapper::step() const
 {
     return asLmp(lmp_)->update->ntimestep;
 }
 
 
-Foam::scalar Foam::liggghtsWrapper::time() const
+Foam::scalar Foam::demVof::liggghtsWrapper::time() const
 {
     const LAMMPS_NS::Update* u = asLmp(lmp_)->update;
     return u->atime + (u->ntimestep - u->atimestep)*u->dt;
 }
 
 
-Foam::word Foam::liggghtsWrapper::units() const
+Foam::word Foam::demVof::liggghtsWrapper::units() const
 {
     const char* style = asLmp(lmp_)->update->unit_style;
     return word(style ? style : "");
 }
 
 
-Foam::label Foam::liggghtsWrapper::nGlobal() const
+Foam::label Foam::demVof::liggghtsWrapper::nGlobal() const
 {
     return label(asLmp(lmp_)->atom->natoms);
 }
 
 
-Foam::label Foam::liggghtsWrapper::nLocal() const
+Foam::label Foam::demVof::liggghtsWrapper::nLocal() const
 {
     return asLmp(lmp_)->atom->nlocal;
 }
 
 
-Foam::boundBox Foam::liggghtsWrapper::box() const
+Foam::boundBox Foam::demVof::liggghtsWrapper::box() const
 {
     const LAMMPS_NS::Domain* d = asLmp(lmp_)->domain;
     return boundBox
@@ -532,19 +553,19 @@ Foam::boundBox Foam::liggghtsWrapper::box() const
 }
 
 
-bool Foam::liggghtsWrapper::hasFluidForce() const
+bool Foam::demVof::liggghtsWrapper::hasFluidForce() const
 {
     return dragForceFix(asLmp(lmp_)) != nullptr;
 }
 
 
-bool Foam::liggghtsWrapper::hasCoupling() const
+bool Foam::demVof::liggghtsWrapper::hasCoupling() const
 {
     return couplingFix(asLmp(lmp_)) != nullptr;
 }
 
 
-void Foam::liggghtsWrapper::localParticles
+void Foam::demVof::liggghtsWrapper::localParticles
 (
     labelList& tag,
     pointField& x,
@@ -573,7 +594,7 @@ void Foam::liggghtsWrapper::localParticles
 }
 
 
-Foam::vector Foam::liggghtsWrapper::fluidForceSum() const
+Foam::vector Foam::demVof::liggghtsWrapper::fluidForceSum() const
 {
     LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
     LAMMPS_NS::Fix* fix = dragForceFix(lmp);
@@ -590,7 +611,7 @@ Foam::vector Foam::liggghtsWrapper::fluidForceSum() const
 }
 
 
-void Foam::liggghtsWrapper::setFluidForce(const vectorField& F)
+void Foam::demVof::liggghtsWrapper::setFluidForce(const vectorField& F)
 {
     LAMMPS_NS::LAMMPS* lmp = asLmp(lmp_);
     LAMMPS_NS::Atom* atom = lmp->atom;

@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::liggghtsWrapper
+    Foam::demVof::liggghtsWrapper
 
 Description
     The one interface to LIGGGHTS: an instance created through LIGGGHTS'
@@ -47,10 +47,14 @@ SourceFiles
 #include "boundBox.H"
 #include "Pair.H"
 #include "string.H"
+#include <string>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 
 /*---------------------------------------------------------------------------*\
@@ -82,6 +86,15 @@ class liggghtsWrapper
 
 
     // Private Member Functions
+
+        //- LIGGGHTS' command line with the log and the index variables
+        std::vector<std::string> arguments
+        (
+            const List<Pair<string>>& variables
+        ) const;
+
+        //- Stop if a file cannot be written (LIGGGHTS' log or screen)
+        static void checkWritable(const fileName& f);
 
         //- The LIGGGHTS instance
         void* lmp() const
@@ -209,6 +222,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

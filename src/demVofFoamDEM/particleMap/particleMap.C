@@ -18,7 +18,7 @@ License
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::List<Foam::vector> Foam::particleMap::cyclicShifts() const
+Foam::List<Foam::vector> Foam::demVof::particleMap::cyclicShifts() const
 {
     // Translation vectors of the cyclic patches (either side, either sign)
     DynamicList<vector> shifts;
@@ -81,7 +81,7 @@ Foam::List<Foam::vector> Foam::particleMap::cyclicShifts() const
 }
 
 
-void Foam::particleMap::findImages()
+void Foam::demVof::particleMap::findImages()
 {
     const List<vector> shifts(cyclicShifts());
 
@@ -105,7 +105,7 @@ void Foam::particleMap::findImages()
 }
 
 
-bool Foam::particleMap::meets
+bool Foam::demVof::particleMap::meets
 (
     const boundBox& bb,
     const point& x,
@@ -127,7 +127,7 @@ bool Foam::particleMap::meets
 }
 
 
-void Foam::particleMap::route(const pointField& x, const scalarField& d)
+void Foam::demVof::particleMap::route(const pointField& x, const scalarField& d)
 {
     const label nProcs = Pstream::nProcs();
     List<DynamicList<label>> send(nProcs);
@@ -188,7 +188,7 @@ void Foam::particleMap::route(const pointField& x, const scalarField& d)
 }
 
 
-Foam::vector Foam::particleMap::weigh
+Foam::vector Foam::demVof::particleMap::weigh
 (
     const point& x,
     const scalar d,
@@ -246,7 +246,7 @@ Foam::vector Foam::particleMap::weigh
 }
 
 
-void Foam::particleMap::locate
+void Foam::demVof::particleMap::locate
 (
     const labelList& tag,
     const pointField& x,
@@ -307,7 +307,7 @@ void Foam::particleMap::locate
 }
 
 
-void Foam::particleMap::checkSizes
+void Foam::demVof::particleMap::checkSizes
 (
     label nTooLarge,
     scalar worstRatio
@@ -333,7 +333,7 @@ void Foam::particleMap::checkSizes
 }
 
 
-void Foam::particleMap::normalise(const List<vector>& rFound)
+void Foam::demVof::particleMap::normalise(const List<vector>& rFound)
 {
     // Totals of every particle over the ranks; its weights renormalised.
     // A particle whose centre no rank holds is outside the fluid mesh and
@@ -371,7 +371,7 @@ void Foam::particleMap::normalise(const List<vector>& rFound)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleMap::particleMap
+Foam::demVof::particleMap::particleMap
 (
     const fvMesh& mesh,
     const voidFractionModel& model,
@@ -402,7 +402,7 @@ Foam::particleMap::particleMap
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::particleMap::update
+void Foam::demVof::particleMap::update
 (
     const labelList& tag,
     const pointField& x,

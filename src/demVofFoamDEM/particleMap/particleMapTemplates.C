@@ -18,7 +18,7 @@ License
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class Type>
-void Foam::particleMap::reverseSum(List<Type>& remote) const
+void Foam::demVof::particleMap::reverseSum(List<Type>& remote) const
 {
     clockTime timer;
     mapDistributeBase::distribute
@@ -40,7 +40,7 @@ void Foam::particleMap::reverseSum(List<Type>& remote) const
 
 
 template<class Type>
-void Foam::particleMap::distribute(List<Type>& local) const
+void Foam::demVof::particleMap::distribute(List<Type>& local) const
 {
     clockTime timer;
     map_().distribute(local);
@@ -51,7 +51,7 @@ void Foam::particleMap::distribute(List<Type>& local) const
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class Type>
-Foam::tmp<Foam::Field<Type>> Foam::particleMap::average
+Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::average
 (
     const UList<Type>& cellValues
 ) const
@@ -73,7 +73,7 @@ Foam::tmp<Foam::Field<Type>> Foam::particleMap::average
 
 
 template<class Type>
-Foam::tmp<Foam::Field<Type>> Foam::particleMap::spread
+Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::spread
 (
     const UList<Type>& amounts
 ) const

@@ -81,6 +81,92 @@ static bool lineTriangle
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+bool Foam::functionObjects::surfaceElevation::meetsLine
+(
+    const cell& c,
+    const vector& e1,
+    const vector& e2,
+    const scalar p1,
+    const scalar p2
+) const
+{
+    // The cell's extent across the line (in the horizontal unit vectors)
+    const pointField& pts = mesh_.points();
+    const faceList& faces = mesh_.faces();
+    scalar min1 = GREAT, max1 = -GREAT, min2 = GREAT, max2 = -GREAT;
+    for (const label facei : c)
+    {
+        for (const label pointi : faces[facei])
+        {
+            const scalar x1 = pts[pointi] & e1;
+            const scalar x2 = pts[pointi] & e2;
+            min1 = min(min1, x1);
+            max1 = max(max1, x1);
+            min2 = min(min2, x2);
+            max2 = max(max2, x2);
+        }
+    }
+    return !(p1 < min1 || p1 > max1 || p2 < min2 || p2 > max2);
+}
+
+
+bool Foam::functionObjects::surfaceElevation::chord
+(
+    const cell& c,
+    const point& p,
+    scalar& tMin,
+    scalar& tMax
+) const
+{
+    // Where the vertical line through p enters and leaves the cell (its
+    // faces cut into triangles about their centres)
+    const pointField& pts = mesh_.points();
+    const faceList& faces = mesh_.faces();
+    const pointField& fc = mesh_.faceCentres();
+    tMin = GREAT;
+    tMax = -GREAT;
+    for (const label facei : c)
+    {
+        const face& f = faces[facei];
+        forAll(f, i)
+        {
+            scalar t;
+            if
+            (
+                lineTriangle
+                (
+                    p, up_, fc[facei], pts[f[i]], pts[f.nextLabel(i)], t
+                )
+            )
+            {
+                tMin = min(tMin, t);
+                tMax = max(tMax, t);
+            }
+        }
+    }
+    return tMax > tMin;
+}
+
+
+Foam::FixedList<Foam::scalar, 2>
+Foam::functionObjects::surfaceElevation::verticalRange(const cell& c) const
+{
+    const pointField& pts = mesh_.points();
+    const faceList& faces = mesh_.faces();
+    FixedList<scalar, 2> range({GREAT, -GREAT});
+    for (const label facei : c)
+    {
+        for (const label pointi : faces[facei])
+        {
+            const scalar z = pts[pointi] & up_;
+            range[0] = min(range[0], z);
+            range[1] = max(range[1], z);
+        }
+    }
+    return range;
+}
+
+
 void Foam::functionObjects::surfaceElevation::calcChords()
 {
     const boundBox meshBb(mesh_.points(), true);
@@ -92,10 +178,6 @@ void Foam::functionObjects::surfaceElevation::calcChords()
     e1 /= mag(e1);
     const vector e2 = up_ ^ e1;
 
-    const pointField& pts = mesh_.points();
-    const faceList& faces = mesh_.faces();
-    const pointField& fc = mesh_.faceCentres();
-
     cells_.setSize(locations_.size());
     lengths_.setSize(locations_.size());
     lows_.setSize(locations_.size());
@@ -106,8 +188,6 @@ void Foam::functionObjects::surfaceElevation::calcChords()
     {
         // Off faces and edges, so that no chord is counted twice
         const point p = locations_[gaugei] + delta*(e1 + 1.37*e2);
-        const scalar p1 = p & e1;
-        const scalar p2 = p & e2;
 
         DynamicList<label> cells;
         DynamicList<scalar> lengths;
@@ -118,64 +198,17 @@ void Foam::functionObjects::surfaceElevation::calcChords()
         forAll(mesh_.cells(), celli)
         {
             const cell& c = mesh_.cells()[celli];
-
-            // Reject cells whose horizontal extent misses the line
-            scalar min1 = GREAT, max1 = -GREAT, min2 = GREAT, max2 = -GREAT;
-            for (const label facei : c)
+            scalar tMin, tMax;
+            if
+            (
+                meetsLine(c, e1, e2, p & e1, p & e2)
+             && chord(c, p, tMin, tMax)
+            )
             {
-                for (const label pointi : faces[facei])
-                {
-                    const scalar x1 = pts[pointi] & e1;
-                    const scalar x2 = pts[pointi] & e2;
-                    min1 = min(min1, x1);
-                    max1 = max(max1, x1);
-                    min2 = min(min2, x2);
-                    max2 = max(max2, x2);
-                }
-            }
-            if (p1 < min1 || p1 > max1 || p2 < min2 || p2 > max2)
-            {
-                continue;
-            }
-
-            scalar tMin = GREAT, tMax = -GREAT;
-            for (const label facei : c)
-            {
-                const face& f = faces[facei];
-                forAll(f, i)
-                {
-                    scalar t;
-                    if
-                    (
-                        lineTriangle
-                        (
-                            p, up_, fc[facei], pts[f[i]], pts[f.nextLabel(i)], t
-                        )
-                    )
-                    {
-                        tMin = min(tMin, t);
-                        tMax = max(tMax, t);
-                    }
-                }
-            }
-
-            if (tMax > tMin)
-            {
-                FixedList<scalar, 2> range({GREAT, -GREAT});
-                for (const label facei : c)
-                {
-                    for (const label pointi : faces[facei])
-                    {
-                        const scalar z = pts[pointi] & up_;
-                        range[0] = min(range[0], z);
-                        range[1] = max(range[1], z);
-                    }
-                }
-
                 cells.append(celli);
                 lengths.append(tMax - tMin);
                 lows.append((p & up_) + tMin);
-                ranges.append(range);
+                ranges.append(verticalRange(c));
                 lowest = min(lowest, (p & up_) + tMin);
             }
         }
@@ -217,15 +250,15 @@ Foam::scalar Foam::functionObjects::surfaceElevation::liquidChord
     const scalar target = a*mesh_.V()[celli];
 
     // Bisection to 1e-7 of the cell's height (24 halvings)
-    List<convexPolyhedron::halfSpace> below(1);
+    List<demVof::convexPolyhedron::halfSpace> below(1);
     for (label iter = 0; iter < 24; ++iter)
     {
         const scalar mid = 0.5*(lo + hi);
-        below[0] = convexPolyhedron::halfSpace(up_, mid*up_);
+        below[0] = demVof::convexPolyhedron::halfSpace(up_, mid*up_);
 
         if
         (
-            convexPolyhedron::cellVolumeInside(mesh_, celli, below)
+            demVof::convexPolyhedron::cellVolumeInside(mesh_, celli, below)
           < target
         )
         {

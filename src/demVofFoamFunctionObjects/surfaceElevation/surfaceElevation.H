@@ -68,6 +68,7 @@ SourceFiles
 #include "writeFile.H"
 #include "pointField.H"
 #include "FixedList.H"
+#include "cell.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -120,6 +121,30 @@ class surfaceElevation
 
         //- Cut every gauge line into chords through the cells
         void calcChords();
+
+        //- Does the cell's horizontal extent hold the vertical line at
+        //  (p1, p2) in the horizontal unit vectors e1, e2?
+        bool meetsLine
+        (
+            const cell& c,
+            const vector& e1,
+            const vector& e2,
+            const scalar p1,
+            const scalar p2
+        ) const;
+
+        //- Where the vertical line through p enters and leaves the cell
+        //  (distances along up from p); false if it misses it
+        bool chord
+        (
+            const cell& c,
+            const point& p,
+            scalar& tMin,
+            scalar& tMax
+        ) const;
+
+        //- The cell's lowest and highest point along up
+        FixedList<scalar, 2> verticalRange(const cell& c) const;
 
         //- Liquid part of the chord of gauge gaugei in its i-th cell, of
         //  liquid fraction a: the chord below the horizontal plane that

@@ -174,54 +174,54 @@ void Foam::demVof::demVofTime::readDict()
 }
 
 
-void Foam::demVof::demVofTime::checkStartTime(const bool accept)
+void Foam::demVof::demVofTime::unrecorded
+(
+    const fileName& dir,
+    const bool accept
+) const
 {
-    const fileName dir(timePath());
-
-    if (!written(dir))
+    if (accept)
     {
-        // An initial state (set up by hand or by utilities): nothing to check
+        WarningInFunction
+            << "The start time " << dir << " has no completion record"
+            << " (uniform/" << recordName << "); accepted as complete"
+            << " (-acceptUnmarkedTime)" << endl;
         return;
     }
 
-    const fileName rec(recordPath());
-    const dictionary record(readRecord(dir));
-
-    if (record.empty())
+    const word newest(newestComplete(value()));
+    FatalErrorInFunction
+        << "The start time " << timeName() << " (" << dir << ") is"
+        << " incomplete: it has no completion record uniform/"
+        << recordName << "." << nl
+        << "    Its write was interrupted (a kill, a crash, a full disk)"
+        << " or it was written by another program." << nl;
+    if (newest.size())
     {
-        if (accept)
-        {
-            WarningInFunction
-                << "The start time " << dir << " has no completion record"
-                << " (uniform/" << recordName << "); accepted as complete"
-                << " (-acceptUnmarkedTime)" << endl;
-            return;
-        }
-
-        const word newest(newestComplete(value()));
-        FatalErrorInFunction
-            << "The start time " << timeName() << " (" << dir << ") is"
-            << " incomplete: it has no completion record uniform/"
-            << recordName << "." << nl
-            << "    Its write was interrupted (a kill, a crash, a full disk)"
-            << " or it was written by another program." << nl;
-        if (newest.size())
-        {
-            FatalError
-                << "    The newest complete time is " << newest
-                << ": continue from it with 'startFrom startTime; startTime "
-                << newest << ";' in system/controlDict, or move "
-                << timeName() << " out of the case." << nl;
-        }
-        else
-        {
-            FatalError
-                << "    No earlier time of this case is complete." << nl;
-        }
         FatalError
-            << "    (A time written complete by another solver is accepted"
-            << " with demVofFoam -acceptUnmarkedTime.)" << exit(FatalError);
+            << "    The newest complete time is " << newest
+            << ": continue from it with 'startFrom startTime; startTime "
+            << newest << ";' in system/controlDict, or move "
+            << timeName() << " out of the case." << nl;
     }
+    else
+    {
+        FatalError
+            << "    No earlier time of this case is complete." << nl;
+    }
+    FatalError
+        << "    (A time written complete by another solver is accepted"
+        << " with demVofFoam -acceptUnmarkedTime.)" << exit(FatalError);
+}
+
+
+void Foam::demVof::demVofTime::checkRecord
+(
+    const dictionary& record,
+    const fileName& dir
+) const
+{
+    const fileName rec(recordPath());
 
     if (!record.lookupOrDefault<bool>("complete", false))
     {
@@ -250,7 +250,28 @@ void Foam::demVof::demVofTime::checkStartTime(const bool accept)
             << "    Restore them, or continue from another time"
             << exit(FatalError);
     }
+}
 
+
+void Foam::demVof::demVofTime::checkStartTime(const bool accept)
+{
+    const fileName dir(timePath());
+
+    if (!written(dir))
+    {
+        // An initial state (set up by hand or by utilities): nothing to check
+        return;
+    }
+
+    const dictionary record(readRecord(dir));
+
+    if (record.empty())
+    {
+        unrecorded(dir, accept);
+        return;
+    }
+
+    checkRecord(record, dir);
     startRecord_ = record;
 }
 
@@ -268,6 +289,51 @@ void Foam::demVof::demVofTime::beginWrite() const
     {
         rm(rec);
     }
+}
+
+
+bool Foam::demVof::demVofTime::writeRecordFile
+(
+    const UList<fileName>& files,
+    const dictionary& couplingRecord
+) const
+{
+    dictionary record;
+    record.add("complete", true);
+    record.add("time", value());
+    record.add("timeName", timeName());
+    record.add("timeIndex", timeIndex());
+    record.add("nProcs", Pstream::nProcs());
+    record.add("files", fileNameList(files));
+    if (couplingRecord.size())
+    {
+        record.add("particles", couplingRecord);
+    }
+
+    const fileName rec(recordPath());
+    const fileName tmp(rec + ".tmp");
+    bool written = false;
+    {
+        OFstream os(tmp);
+        os.precision(17);
+        record.write(os, false);
+        os.flush();
+        written = os.good();
+    }
+    written = written && mv(tmp, rec);
+    if (written)
+    {
+        IFstream is(rec);
+        written =
+            is.good()
+         && dictionary(is).lookupOrDefault<bool>("complete", false);
+    }
+    if (!written)
+    {
+        Pout<< "--> demVofFoam: cannot write the completion record "
+            << rec << endl;
+    }
+    return written;
 }
 
 
@@ -302,40 +368,7 @@ void Foam::demVof::demVofTime::endWrite
     // The record, to a temporary name, then renamed
     if (returnReduce(written, andOp<bool>()))
     {
-        dictionary record;
-        record.add("complete", true);
-        record.add("time", value());
-        record.add("timeName", timeName());
-        record.add("timeIndex", timeIndex());
-        record.add("nProcs", Pstream::nProcs());
-        record.add("files", fileNameList(files));
-        if (couplingRecord.size())
-        {
-            record.add("particles", couplingRecord);
-        }
-
-        const fileName rec(recordPath());
-        const fileName tmp(rec + ".tmp");
-        {
-            OFstream os(tmp);
-            os.precision(17);
-            record.write(os, false);
-            os.flush();
-            written = os.good();
-        }
-        written = written && mv(tmp, rec);
-        if (written)
-        {
-            IFstream is(rec);
-            written =
-                is.good()
-             && dictionary(is).lookupOrDefault<bool>("complete", false);
-        }
-        if (!written)
-        {
-            Pout<< "--> demVofFoam: cannot write the completion record "
-                << rec << endl;
-        }
+        written = writeRecordFile(files, couplingRecord);
     }
 
     if (!returnReduce(written, andOp<bool>()))

@@ -98,6 +98,22 @@ class demVofTime
         //- Remove the oldest complete times beyond purgeWrite
         void purge();
 
+        //- Stop on a start time written without a completion record,
+        //  unless accepted (-acceptUnmarkedTime)
+        void unrecorded(const fileName& dir, const bool accept) const;
+
+        //- Stop if the start time's record is not complete, not of this
+        //  time, or its files are no longer as written
+        void checkRecord(const dictionary& record, const fileName& dir) const;
+
+        //- Write this time's completion record (to a temporary name, then
+        //  renamed, then read back); false if it could not be
+        bool writeRecordFile
+        (
+            const UList<fileName>& files,
+            const dictionary& couplingRecord
+        ) const;
+
 
 public:
 

@@ -16,7 +16,7 @@ License
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::convexPolyhedron::convexPolyhedron
+Foam::demVof::convexPolyhedron::convexPolyhedron
 (
     const point& a,
     const point& b,
@@ -41,74 +41,53 @@ Foam::convexPolyhedron::convexPolyhedron
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::convexPolyhedron::clip(const halfSpace& hs)
+Foam::DynamicList<Foam::point> Foam::demVof::convexPolyhedron::clipFace
+(
+    const DynamicList<point>& f,
+    const halfSpace& hs,
+    DynamicList<point>& capPoints,
+    bool& outside
+)
 {
-    if (faces_.empty())
+    DynamicList<point> clipped(f.size() + 2);
+
+    forAll(f, i)
     {
-        return;
-    }
+        const point& a = f[i];
+        const point& b = f[f.fcIndex(i)];
+        const scalar da = (hs.n & a) - hs.d;
+        const scalar db = (hs.n & b) - hs.d;
 
-    DynamicList<DynamicList<point>> kept(faces_.size() + 1);
-    DynamicList<point> capPoints;
-
-    bool anyOutside = false;
-
-    for (const DynamicList<point>& f : faces_)
-    {
-        DynamicList<point> clipped(f.size() + 2);
-
-        forAll(f, i)
+        if (da <= 0)
         {
-            const point& a = f[i];
-            const point& b = f[f.fcIndex(i)];
-            const scalar da = (hs.n & a) - hs.d;
-            const scalar db = (hs.n & b) - hs.d;
-
-            if (da <= 0)
+            clipped.append(a);
+            if (da == 0)
             {
-                clipped.append(a);
-                if (da == 0)
-                {
-                    capPoints.append(a);
-                }
-            }
-            else
-            {
-                anyOutside = true;
-            }
-
-            if ((da < 0 && db > 0) || (da > 0 && db < 0))
-            {
-                const point x = a + (da/(da - db))*(b - a);
-                clipped.append(x);
-                capPoints.append(x);
+                capPoints.append(a);
             }
         }
-
-        if (clipped.size() >= 3)
+        else
         {
-            kept.append(std::move(clipped));
+            outside = true;
+        }
+
+        if ((da < 0 && db > 0) || (da > 0 && db < 0))
+        {
+            const point x = a + (da/(da - db))*(b - a);
+            clipped.append(x);
+            capPoints.append(x);
         }
     }
+    return clipped;
+}
 
-    if (!anyOutside)
-    {
-        return;
-    }
 
-    faces_.transfer(kept);
-
-    if (faces_.empty() || capPoints.size() < 3)
-    {
-        if (faces_.size() < 4)
-        {
-            faces_.clear();
-        }
-        return;
-    }
-
-    // Cap polygon in the plane, ordered by angle about its centre so that
-    // its area vector points along +n (out of the kept part)
+void Foam::demVof::convexPolyhedron::addCap
+(
+    const DynamicList<point>& capPoints,
+    const halfSpace& hs
+)
+{
     point centre = Zero;
     for (const point& p : capPoints)
     {
@@ -152,7 +131,47 @@ void Foam::convexPolyhedron::clip(const halfSpace& hs)
 }
 
 
-Foam::scalar Foam::convexPolyhedron::volume() const
+void Foam::demVof::convexPolyhedron::clip(const halfSpace& hs)
+{
+    if (faces_.empty())
+    {
+        return;
+    }
+
+    DynamicList<DynamicList<point>> kept(faces_.size() + 1);
+    DynamicList<point> capPoints;
+    bool anyOutside = false;
+
+    for (const DynamicList<point>& f : faces_)
+    {
+        DynamicList<point> clipped(clipFace(f, hs, capPoints, anyOutside));
+        if (clipped.size() >= 3)
+        {
+            kept.append(std::move(clipped));
+        }
+    }
+
+    if (!anyOutside)
+    {
+        return;
+    }
+
+    faces_.transfer(kept);
+
+    if (faces_.empty() || capPoints.size() < 3)
+    {
+        if (faces_.size() < 4)
+        {
+            faces_.clear();
+        }
+        return;
+    }
+
+    addCap(capPoints, hs);
+}
+
+
+Foam::scalar Foam::demVof::convexPolyhedron::volume() const
 {
     if (faces_.empty())
     {
@@ -176,7 +195,7 @@ Foam::scalar Foam::convexPolyhedron::volume() const
 }
 
 
-Foam::scalar Foam::convexPolyhedron::cellVolumeInside
+Foam::scalar Foam::demVof::convexPolyhedron::cellVolumeInside
 (
     const primitiveMesh& mesh,
     const label celli,
@@ -218,7 +237,8 @@ Foam::scalar Foam::convexPolyhedron::cellVolumeInside
 }
 
 
-Foam::List<Foam::convexPolyhedron::halfSpace> Foam::convexPolyhedron::box
+Foam::List<Foam::demVof::convexPolyhedron::halfSpace>
+Foam::demVof::convexPolyhedron::box
 (
     const point& minPt,
     const point& maxPt
@@ -235,7 +255,7 @@ Foam::List<Foam::convexPolyhedron::halfSpace> Foam::convexPolyhedron::box
 }
 
 
-Foam::label Foam::convexPolyhedron::columnBelow
+Foam::label Foam::demVof::convexPolyhedron::columnBelow
 (
     const point& a,
     const point& b,

@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::convexPolyhedron
+    Foam::demVof::convexPolyhedron
 
 Description
     A convex polyhedron held as outward-oriented planar polygons, clipped
@@ -36,6 +36,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 
 /*---------------------------------------------------------------------------*\
@@ -67,6 +69,24 @@ private:
 
         //- Faces, each an outward-oriented planar convex polygon
         DynamicList<DynamicList<point>> faces_;
+
+
+    // Private Member Functions
+
+        //- The part of face f with n.x <= d; the points on the plane are
+        //  added to capPoints; outside is set if a point is beyond it
+        static DynamicList<point> clipFace
+        (
+            const DynamicList<point>& f,
+            const halfSpace& hs,
+            DynamicList<point>& capPoints,
+            bool& outside
+        );
+
+        //- Close the clipped polyhedron with the cap polygon in the plane,
+        //  its points ordered by angle about its centre so that its area
+        //  vector points along +n (out of the kept part)
+        void addCap(const DynamicList<point>& capPoints, const halfSpace& hs);
 
 
 public:
@@ -131,6 +151,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -15,11 +15,12 @@ License
 #include "checkKeywords.H"
 #include "zeroGradientFvPatchFields.H"
 #include "linear.H"
-#include "calculatedFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 
 // An optional field: read (and written) if its file exists at the current
@@ -62,12 +63,13 @@ static IOobject derivedField
     );
 }
 
+} // End namespace demVof
 } // End namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::IOobject Foam::solidPhase::dictIO(const fvMesh& mesh)
+Foam::IOobject Foam::demVof::solidPhase::dictIO(const fvMesh& mesh)
 {
     IOobject io
     (
@@ -87,134 +89,7 @@ Foam::IOobject Foam::solidPhase::dictIO(const fvMesh& mesh)
 }
 
 
-Foam::scalar Foam::solidPhase::spreadExcess(scalarField& sp) const
-{
-    const scalarField& so = solidFraction_.primitiveField();
-    const scalarField& V = mesh_.V();
-    const labelUList& own = mesh_.owner();
-    const labelUList& nei = mesh_.neighbour();
-
-    // The most particle fraction a cell holds with eps_p at the floor
-    const scalarField cap((1 - epsMin_)*(1 - so));
-
-    const auto work = [this](const word& name)
-    {
-        return volScalarField
-        (
-            IOobject
-            (
-                "solidPhase:" + name,
-                mesh_.time().timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedScalar(dimVolume, Zero),
-            calculatedFvPatchScalarField::typeName
-        );
-    };
-    volScalarField excess(work("excess"));
-    volScalarField room(work("room"));
-    volScalarField roomAround(work("roomAround"));
-
-    scalar moved = 0;
-    for (label sweep = 0; sweep < maxSpreadSweeps_; ++sweep)
-    {
-        excess.primitiveFieldRef() = max(sp - cap, scalar(0))*V;
-
-        // The weight of a neighbour: its room, and a little more, so that
-        // excess also passes on through full cells (a packed bed) towards
-        // cells with room
-        room.primitiveFieldRef() = (max(cap - sp, scalar(0)) + 1e-3)*V;
-
-        const scalar total = gSum(excess.primitiveField());
-        if (total <= SMALL*gSum(V))
-        {
-            break;
-        }
-        moved += total;
-
-        excess.correctBoundaryConditions();
-        room.correctBoundaryConditions();
-
-        // The room of each cell's face neighbours, across coupled patches
-        // too
-        scalarField& around = roomAround.primitiveFieldRef();
-        around = 0;
-        forAll(own, facei)
-        {
-            around[own[facei]] += room[nei[facei]];
-            around[nei[facei]] += room[own[facei]];
-        }
-        forAll(mesh_.boundary(), patchi)
-        {
-            const fvPatchScalarField& rp = room.boundaryField()[patchi];
-            if (rp.coupled())
-            {
-                const scalarField rn(rp.patchNeighbourField());
-                const labelUList& fc = rp.patch().faceCells();
-                forAll(fc, i)
-                {
-                    around[fc[i]] += rn[i];
-                }
-            }
-        }
-        roomAround.correctBoundaryConditions();
-
-        // Each cell's excess goes to its neighbours in proportion to their
-        // room; both sides of a face compute the same transfer, so the
-        // particle volume is conserved exactly
-        const auto share = [](scalar ex, scalar r, scalar rAround)
-        {
-            return rAround > VSMALL ? ex*r/rAround : scalar(0);
-        };
-
-        scalarField dV(sp.size(), Zero);
-        forAll(own, facei)
-        {
-            const label o = own[facei];
-            const label n = nei[facei];
-            const scalar t =
-                share(excess[o], room[n], around[o])
-              - share(excess[n], room[o], around[n]);
-            dV[o] -= t;
-            dV[n] += t;
-        }
-        forAll(mesh_.boundary(), patchi)
-        {
-            const fvPatchScalarField& ep = excess.boundaryField()[patchi];
-            if (ep.coupled())
-            {
-                const scalarField exN(ep.patchNeighbourField());
-                const scalarField roomN
-                (
-                    room.boundaryField()[patchi].patchNeighbourField()
-                );
-                const scalarField aroundN
-                (
-                    roomAround.boundaryField()[patchi].patchNeighbourField()
-                );
-                const labelUList& fc = ep.patch().faceCells();
-                forAll(fc, i)
-                {
-                    const label c = fc[i];
-                    dV[c] +=
-                        share(exN[i], room[c], aroundN[i])
-                      - share(excess[c], roomN[i], around[c]);
-                }
-            }
-        }
-
-        sp += dV/V;
-    }
-
-    return moved;
-}
-
-
-void Foam::solidPhase::updateVoidFraction()
+void Foam::demVof::solidPhase::updateVoidFraction()
 {
     const scalarField& so = solidFraction_.primitiveField();
 
@@ -253,9 +128,110 @@ void Foam::solidPhase::updateVoidFraction()
 }
 
 
+void Foam::demVof::solidPhase::readSettings()
+{
+    demVof::checkKeywords
+    (
+        dict_,
+        wordList
+        ({
+            "particles", "faceVoidFraction", "voidFraction", "drag",
+            "frozenBed", "DEM", "forces"
+        })
+    );
+
+    const dictionary& voidDict = demVof::modelDict(dict_, "voidFraction");
+    epsMin_ = demVof::readBounded(voidDict, "minimum", 0.1, 0, 1);
+    staticMin_ = demVof::readBounded(voidDict, "staticMinimum", 0.01, 0, 1);
+
+    faceModel_ = faceVoidFraction::New
+    (
+        demVof::modelDict(dict_, "faceVoidFraction"),
+        mesh_
+    );
+
+    // Static solid
+    hasStatic_ = (solidFraction_.readOpt() == IOobject::READ_IF_PRESENT);
+}
+
+
+void Foam::demVof::solidPhase::checkStatic() const
+{
+    if (hasStatic_)
+    {
+        const scalar soMin = gMin(solidFraction_.primitiveField());
+        const scalar soMax = gMax(solidFraction_.primitiveField());
+
+        if (soMin < 0 || soMax > 1 - staticMin_)
+        {
+            label nBad = 0;
+            forAll(solidFraction_, celli)
+            {
+                const scalar so = solidFraction_[celli];
+                if (so < 0 || so > 1 - staticMin_)
+                {
+                    ++nBad;
+                }
+            }
+            reduce(nBad, sumOp<label>());
+
+            FatalErrorInFunction
+                << "Field " << solidFraction_.objectPath() << ": " << nBad
+                << " cells have a static solid fraction outside [0, "
+                << 1 - staticMin_ << "] (found [" << soMin << ", " << soMax
+                << "])." << nl
+                << "    A cell must keep an open fraction of at least"
+                << " voidFraction.staticMinimum = " << staticMin_ << "." << nl
+                << "    Remove fully solid cells from the mesh: run"
+                << " setSolidFraction (it writes the cellSet fluidCells)"
+                << " and then 'subsetMesh -overwrite fluidCells -patch"
+                << " <wallPatch>'." << exit(FatalError);
+        }
+
+        Info<< "Static solid fraction in [" << soMin << ", " << soMax
+            << "], solid volume "
+            << gSum(solidFraction_.primitiveField()*mesh_.V().field())
+            << " m^3" << endl;
+    }
+}
+
+
+void Foam::demVof::solidPhase::startParticles()
+{
+    // Moving solid
+    particles_ = particleCoupling::New
+    (
+        dict_.lookupOrDefault<word>("particles", "none"), mesh_, dict_
+    );
+
+    // The keywords of the void fraction settings, as the coupling allows
+    // them (those from the DEM check their own)
+    const wordList allowed(particles_->voidFractionKeywords());
+    if (allowed.size())
+    {
+        demVof::checkKeywords
+        (
+            demVof::modelDict(dict_, "voidFraction"), allowed
+        );
+    }
+
+    if (particles_->active())
+    {
+        particleFraction_.writeOpt() = IOobject::AUTO_WRITE;
+        Fp_.writeOpt() = IOobject::AUTO_WRITE;
+        particles_->advance(particleFraction_);
+    }
+
+    if (active())
+    {
+        voidFraction_.writeOpt() = IOobject::AUTO_WRITE;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::solidPhase::solidPhase(const fvMesh& mesh)
+Foam::demVof::solidPhase::solidPhase(const fvMesh& mesh)
 :
     mesh_(mesh),
     dict_(dictIO(mesh)),
@@ -315,92 +291,9 @@ Foam::solidPhase::solidPhase(const fvMesh& mesh)
     ),
     nFloored_(0)
 {
-    demVof::checkKeywords
-    (
-        dict_,
-        wordList
-        ({
-            "particles", "faceVoidFraction", "voidFraction", "drag",
-            "frozenBed", "DEM", "forces"
-        })
-    );
-
-    // The file header's FoamFile entry is not part of the dictionary
-    const word particlesType
-    (
-        dict_.lookupOrDefault<word>("particles", "none")
-    );
-
-    const dictionary& voidDict = demVof::modelDict(dict_, "voidFraction");
-    // The models of particles from the DEM have more keywords (they
-    // check them); an unknown particles type is reported by its selection
-    if (particlesType == "none" || particlesType == "frozenBed")
-    {
-        demVof::checkKeywords(voidDict, wordList({"minimum", "staticMinimum"}));
-    }
-    epsMin_ = demVof::readBounded(voidDict, "minimum", 0.1, 0, 1);
-    staticMin_ = demVof::readBounded(voidDict, "staticMinimum", 0.01, 0, 1);
-
-    faceModel_ = faceVoidFraction::New
-    (
-        demVof::modelDict(dict_, "faceVoidFraction"),
-        mesh_
-    );
-
-    // Static solid
-    hasStatic_ = (solidFraction_.readOpt() == IOobject::READ_IF_PRESENT);
-
-    if (hasStatic_)
-    {
-        const scalar soMin = gMin(solidFraction_.primitiveField());
-        const scalar soMax = gMax(solidFraction_.primitiveField());
-
-        if (soMin < 0 || soMax > 1 - staticMin_)
-        {
-            label nBad = 0;
-            forAll(solidFraction_, celli)
-            {
-                const scalar so = solidFraction_[celli];
-                if (so < 0 || so > 1 - staticMin_)
-                {
-                    ++nBad;
-                }
-            }
-            reduce(nBad, sumOp<label>());
-
-            FatalErrorInFunction
-                << "Field " << solidFraction_.objectPath() << ": " << nBad
-                << " cells have a static solid fraction outside [0, "
-                << 1 - staticMin_ << "] (found [" << soMin << ", " << soMax
-                << "])." << nl
-                << "    A cell must keep an open fraction of at least"
-                << " voidFraction.staticMinimum = " << staticMin_ << "." << nl
-                << "    Remove fully solid cells from the mesh: run"
-                << " setSolidFraction (it writes the cellSet fluidCells)"
-                << " and then 'subsetMesh -overwrite fluidCells -patch"
-                << " <wallPatch>'." << exit(FatalError);
-        }
-
-        Info<< "Static solid fraction in [" << soMin << ", " << soMax
-            << "], solid volume "
-            << gSum(solidFraction_.primitiveField()*mesh_.V().field())
-            << " m^3" << endl;
-    }
-
-    // Moving solid
-    particles_ = particleCoupling::New(particlesType, mesh_, dict_);
-
-    if (particles_->active())
-    {
-        particleFraction_.writeOpt() = IOobject::AUTO_WRITE;
-        Fp_.writeOpt() = IOobject::AUTO_WRITE;
-        particles_->advance(particleFraction_);
-    }
-
-    if (active())
-    {
-        voidFraction_.writeOpt() = IOobject::AUTO_WRITE;
-    }
+    readSettings();
+    checkStatic();
+    startParticles();
 
     updateVoidFraction();
 
@@ -418,7 +311,7 @@ Foam::solidPhase::solidPhase(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::solidPhase::advance()
+void Foam::demVof::solidPhase::advance()
 {
     if (changing())
     {
@@ -430,7 +323,7 @@ void Foam::solidPhase::advance()
 }
 
 
-Foam::tmp<Foam::surfaceScalarField> Foam::solidPhase::facePorosity
+Foam::tmp<Foam::surfaceScalarField> Foam::demVof::solidPhase::facePorosity
 (
     const surfaceScalarField& phi
 ) const
@@ -439,13 +332,14 @@ Foam::tmp<Foam::surfaceScalarField> Foam::solidPhase::facePorosity
 }
 
 
-Foam::tmp<Foam::surfaceScalarField> Foam::solidPhase::forcePorosity() const
+Foam::tmp<Foam::surfaceScalarField>
+Foam::demVof::solidPhase::forcePorosity() const
 {
     return linearInterpolate(voidFraction_);
 }
 
 
-void Foam::solidPhase::setExchange(const fluidState& fluid)
+void Foam::demVof::solidPhase::setExchange(const fluidState& fluid)
 {
     if (exchange())
     {
@@ -454,7 +348,7 @@ void Foam::solidPhase::setExchange(const fluidState& fluid)
 }
 
 
-void Foam::solidPhase::afterFluidSolve(const fluidState& fluid)
+void Foam::demVof::solidPhase::afterFluidSolve(const fluidState& fluid)
 {
     if (exchange())
     {

@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::solidPhase
+    Foam::demVof::solidPhase
 
 Description
     Everything in the cells that is not fluid: the static solid fraction
@@ -28,9 +28,10 @@ Description
     their volume, so that it also passes through full cells), sweep after
     sweep (at most 100); only what is left after that is cut off (counted and
     reported as floored cells).  Without it a closed domain would gain
-    void volume that no flux can fill.  Static cells must keep an open fraction of at
-    least voidFraction.staticMinimum: fully solid cells are removed from
-    the mesh (setSolidFraction writes the cellSet for subsetMesh).
+    void volume that no flux can fill.  Static cells must keep an open
+    fraction of at least voidFraction.staticMinimum: fully solid cells are
+    removed from the mesh (setSolidFraction writes the cellSet for
+    subsetMesh).
 
     Also holds the face void fraction model and the momentum exchange
     fields: Ksl [kg/m^3/s] (implicit) and KslUp (explicit), so that the
@@ -64,6 +65,7 @@ Usage
 
 SourceFiles
     solidPhase.C
+    solidPhaseSpread.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -79,6 +81,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 
 /*---------------------------------------------------------------------------*\
@@ -144,8 +148,36 @@ class solidPhase
         //- Read couplingProperties if present
         static IOobject dictIO(const fvMesh& mesh);
 
+        //- Read the face and void fraction settings
+        void readSettings();
+
+        //- Check the static solid fraction: every cell keeps an open
+        //  fraction of staticMinimum at least
+        void checkStatic() const;
+
+        //- Select and start the moving solid
+        void startParticles();
+
+        //- A work field of this mesh (solidPhaseSpread.C)
+        volScalarField workField(const word& name) const;
+
+        //- The sum of the values of each cell's face neighbours, across
+        //  coupled patches too (solidPhaseSpread.C)
+        void sumNeighbours(const volScalarField& vf, scalarField& sum) const;
+
+        //- The change of particle volume of each cell when every cell's
+        //  excess goes to its face neighbours in proportion to their room
+        //  (solidPhaseSpread.C)
+        tmp<scalarField> transfers
+        (
+            const volScalarField& excess,
+            const volScalarField& room,
+            const volScalarField& roomAround
+        ) const;
+
         //- Move the particle fraction above the floor's capacity to face
         //  neighbours with room (conservative); returns the volume moved
+        //  (solidPhaseSpread.C)
         scalar spreadExcess(scalarField& sp) const;
 
         //- Combine s_o and s_p into eps_p and eps
@@ -286,6 +318,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

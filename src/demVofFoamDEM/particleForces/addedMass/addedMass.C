@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace particleForces
 {
     defineTypeNameAndDebug(addedMass, 0);
     addToRunTimeSelectionTable(particleForce, addedMass, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleForces::addedMass::addedMass(const dictionary& dict)
+Foam::demVof::particleForces::addedMass::addedMass(const dictionary& dict)
 :
     particleForce(dict),
     Cam_(demVof::readBounded(dict, "Cam", 0.5, 0, 10, true, true)),
@@ -41,7 +44,7 @@ Foam::particleForces::addedMass::addedMass(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::particleForces::addedMass::add
+void Foam::demVof::particleForces::addedMass::add
 (
     const state& s,
     vectorField& F,

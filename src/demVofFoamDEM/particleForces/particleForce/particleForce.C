@@ -17,14 +17,17 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
     defineTypeNameAndDebug(particleForce, 0);
     defineRunTimeSelectionTable(particleForce, dictionary);
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleForce::particleForce(const dictionary& dict)
+Foam::demVof::particleForce::particleForce(const dictionary& dict)
 :
     dict_(dict)
 {}

@@ -15,7 +15,7 @@ License
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::autoPtr<Foam::particleForce> Foam::particleForce::New
+Foam::autoPtr<Foam::demVof::particleForce> Foam::demVof::particleForce::New
 (
     const word& modelType,
     const dictionary& dict

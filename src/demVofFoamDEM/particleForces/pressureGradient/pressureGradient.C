@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace particleForces
 {
     defineTypeNameAndDebug(pressureGradient, 0);
     addToRunTimeSelectionTable(particleForce, pressureGradient, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleForces::pressureGradient::pressureGradient
+Foam::demVof::particleForces::pressureGradient::pressureGradient
 (
     const dictionary& dict
 )
@@ -44,7 +47,7 @@ Foam::particleForces::pressureGradient::pressureGradient
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::particleForces::pressureGradient::add
+void Foam::demVof::particleForces::pressureGradient::add
 (
     const state& s,
     vectorField& F,

@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace voidFractionModels
 {
     defineTypeNameAndDebug(centre, 0);
     addToRunTimeSelectionTable(voidFractionModel, centre, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::voidFractionModels::centre::centre(const dictionary& dict)
+Foam::demVof::voidFractionModels::centre::centre(const dictionary& dict)
 :
     voidFractionModel(dict)
 {
@@ -43,7 +46,7 @@ Foam::voidFractionModels::centre::centre(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::voidFractionModels::centre::spreadRadius
+Foam::scalar Foam::demVof::voidFractionModels::centre::spreadRadius
 (
     const scalar r,
     const scalar
@@ -53,7 +56,7 @@ Foam::scalar Foam::voidFractionModels::centre::spreadRadius
 }
 
 
-Foam::scalar Foam::voidFractionModels::centre::maxDiameterRatio() const
+Foam::scalar Foam::demVof::voidFractionModels::centre::maxDiameterRatio() const
 {
     return 1;
 }

@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::voidFractionModels::centre
+    Foam::demVof::voidFractionModels::centre
 
 Description
     All of a particle's volume in the cell that holds its centre.  For
@@ -39,6 +39,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 namespace voidFractionModels
 {
@@ -81,6 +83,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace voidFractionModels
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace voidFractionModels
 {
     defineTypeNameAndDebug(divided, 0);
     addToRunTimeSelectionTable(voidFractionModel, divided, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::voidFractionModels::divided::divided(const dictionary& dict)
+Foam::demVof::voidFractionModels::divided::divided(const dictionary& dict)
 :
     voidFractionModel(dict)
 {
@@ -44,7 +47,7 @@ Foam::voidFractionModels::divided::divided(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::voidFractionModels::divided::spreadRadius
+Foam::scalar Foam::demVof::voidFractionModels::divided::spreadRadius
 (
     const scalar r,
     const scalar
@@ -54,7 +57,7 @@ Foam::scalar Foam::voidFractionModels::divided::spreadRadius
 }
 
 
-Foam::scalar Foam::voidFractionModels::divided::maxDiameterRatio() const
+Foam::scalar Foam::demVof::voidFractionModels::divided::maxDiameterRatio() const
 {
     return 1;
 }

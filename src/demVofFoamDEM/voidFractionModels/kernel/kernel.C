@@ -20,17 +20,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace voidFractionModels
 {
     defineTypeNameAndDebug(kernel, 0);
     addToRunTimeSelectionTable(voidFractionModel, kernel, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::voidFractionModels::kernel::kernel(const dictionary& dict)
+Foam::demVof::voidFractionModels::kernel::kernel(const dictionary& dict)
 :
     voidFractionModel(dict),
     radiusRatio_
@@ -55,7 +58,7 @@ Foam::voidFractionModels::kernel::kernel(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::voidFractionModels::kernel::spreadRadius
+Foam::scalar Foam::demVof::voidFractionModels::kernel::spreadRadius
 (
     const scalar r,
     const scalar Delta
@@ -65,13 +68,13 @@ Foam::scalar Foam::voidFractionModels::kernel::spreadRadius
 }
 
 
-Foam::scalar Foam::voidFractionModels::kernel::maxDiameterRatio() const
+Foam::scalar Foam::demVof::voidFractionModels::kernel::maxDiameterRatio() const
 {
     return 4;
 }
 
 
-Foam::scalar Foam::voidFractionModels::kernel::reach
+Foam::scalar Foam::demVof::voidFractionModels::kernel::reach
 (
     const scalar r,
     const scalar Delta
@@ -81,7 +84,7 @@ Foam::scalar Foam::voidFractionModels::kernel::reach
 }
 
 
-void Foam::voidFractionModels::kernel::cellWeights
+void Foam::demVof::voidFractionModels::kernel::cellWeights
 (
     const cellLocator& locator,
     const point& x,

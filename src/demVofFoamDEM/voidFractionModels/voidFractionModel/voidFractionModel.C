@@ -19,14 +19,17 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
     defineTypeNameAndDebug(voidFractionModel, 0);
     defineRunTimeSelectionTable(voidFractionModel, dictionary);
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
-void Foam::voidFractionModel::setBallPoints
+void Foam::demVof::voidFractionModel::setBallPoints
 (
     const label nShells,
     const label nDirections
@@ -66,7 +69,7 @@ void Foam::voidFractionModel::setBallPoints
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::voidFractionModel::voidFractionModel(const dictionary&)
+Foam::demVof::voidFractionModel::voidFractionModel(const dictionary&)
 :
     unitPoints_(1, Zero),
     fractions_(1, 1.0)
@@ -75,7 +78,7 @@ Foam::voidFractionModel::voidFractionModel(const dictionary&)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::voidFractionModel::reach
+Foam::scalar Foam::demVof::voidFractionModel::reach
 (
     const scalar r,
     const scalar Delta
@@ -85,7 +88,7 @@ Foam::scalar Foam::voidFractionModel::reach
 }
 
 
-void Foam::voidFractionModel::cellWeights
+void Foam::demVof::voidFractionModel::cellWeights
 (
     const cellLocator& locator,
     const point& x,

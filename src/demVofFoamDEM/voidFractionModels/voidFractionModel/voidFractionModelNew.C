@@ -15,7 +15,8 @@ License
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::autoPtr<Foam::voidFractionModel> Foam::voidFractionModel::New
+Foam::autoPtr<Foam::demVof::voidFractionModel>
+Foam::demVof::voidFractionModel::New
 (
     const dictionary& dict
 )

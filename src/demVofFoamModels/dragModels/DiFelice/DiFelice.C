@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace dragModels
 {
     defineTypeNameAndDebug(DiFelice, 0);
     addToRunTimeSelectionTable(dragModel, DiFelice, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::dragModels::DiFelice::DiFelice(const dictionary& dict)
+Foam::demVof::dragModels::DiFelice::DiFelice(const dictionary& dict)
 :
     dragModel(dict)
 {}
@@ -37,7 +40,7 @@ Foam::dragModels::DiFelice::DiFelice(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::dragModels::DiFelice::K
+Foam::scalar Foam::demVof::dragModels::DiFelice::K
 (
     const scalar epsP,
     const scalar d,

@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::dragModels::DiFelice
+    Foam::demVof::dragModels::DiFelice
 
 Description
     Di Felice (1994) drag with the voidage function eps^-chi, written for
@@ -53,6 +53,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 namespace dragModels
 {
@@ -98,6 +100,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace dragModels
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace dragModels
 {
     defineTypeNameAndDebug(ErgunWenYu, 0);
     addToRunTimeSelectionTable(dragModel, ErgunWenYu, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::dragModels::ErgunWenYu::ErgunWenYu(const dictionary& dict)
+Foam::demVof::dragModels::ErgunWenYu::ErgunWenYu(const dictionary& dict)
 :
     dragModel(dict)
 {}
@@ -37,7 +40,7 @@ Foam::dragModels::ErgunWenYu::ErgunWenYu(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::dragModels::ErgunWenYu::K
+Foam::scalar Foam::demVof::dragModels::ErgunWenYu::K
 (
     const scalar epsP,
     const scalar d,

@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::dragModels::ErgunWenYu
+    Foam::demVof::dragModels::ErgunWenYu
 
 Description
     The paper's drag (eq. 5-6, after Kawaguchi, Tanaka & Tsuji 1992):
@@ -65,6 +65,8 @@ SourceFiles
 
 namespace Foam
 {
+namespace demVof
+{
 namespace dragModels
 {
 
@@ -109,6 +111,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace dragModels
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -19,17 +19,23 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace dragModels
 {
     defineTypeNameAndDebug(SchillerNaumann, 0);
     addToRunTimeSelectionTable(dragModel, SchillerNaumann, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::dragModels::SchillerNaumann::SchillerNaumann(const dictionary& dict)
+Foam::demVof::dragModels::SchillerNaumann::SchillerNaumann
+(
+    const dictionary& dict
+)
 :
     dragModel(dict)
 {}
@@ -37,7 +43,7 @@ Foam::dragModels::SchillerNaumann::SchillerNaumann(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::dragModels::SchillerNaumann::K
+Foam::scalar Foam::demVof::dragModels::SchillerNaumann::K
 (
     const scalar,
     const scalar d,

@@ -19,17 +19,23 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace dragModels
 {
     defineTypeNameAndDebug(blendedErgunWenYu, 0);
     addToRunTimeSelectionTable(dragModel, blendedErgunWenYu, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::dragModels::blendedErgunWenYu::blendedErgunWenYu(const dictionary& dict)
+Foam::demVof::dragModels::blendedErgunWenYu::blendedErgunWenYu
+(
+    const dictionary& dict
+)
 :
     dragModel(dict)
 {}
@@ -37,7 +43,7 @@ Foam::dragModels::blendedErgunWenYu::blendedErgunWenYu(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::dragModels::blendedErgunWenYu::K
+Foam::scalar Foam::demVof::dragModels::blendedErgunWenYu::K
 (
     const scalar epsP,
     const scalar d,

@@ -18,14 +18,21 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
     defineTypeNameAndDebug(dragModel, 0);
     defineRunTimeSelectionTable(dragModel, dictionary);
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
-Foam::scalar Foam::dragModel::CdReSN(const scalar Re, const scalar CdNewton)
+Foam::scalar Foam::demVof::dragModel::CdReSN
+(
+    const scalar Re,
+    const scalar CdNewton
+)
 {
     if (Re <= 1000)
     {
@@ -38,7 +45,7 @@ Foam::scalar Foam::dragModel::CdReSN(const scalar Re, const scalar CdNewton)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::dragModel::dragModel(const dictionary& dict)
+Foam::demVof::dragModel::dragModel(const dictionary& dict)
 :
     dict_(dict)
 {}

@@ -16,7 +16,8 @@ License
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::autoPtr<Foam::dragModel> Foam::dragModel::New(const dictionary& dict)
+Foam::autoPtr<Foam::demVof::dragModel>
+Foam::demVof::dragModel::New(const dictionary& dict)
 {
     demVof::checkKeywords(dict, wordList({"type"}));
 

@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace faceVoidFractions
 {
     defineTypeNameAndDebug(average, 0);
     addToRunTimeSelectionTable(faceVoidFraction, average, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::faceVoidFractions::average::average
+Foam::demVof::faceVoidFractions::average::average
 (
     const dictionary& dict,
     const fvMesh& mesh
@@ -42,7 +45,7 @@ Foam::faceVoidFractions::average::average
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::surfaceScalarField>
-Foam::faceVoidFractions::average::interpolate
+Foam::demVof::faceVoidFractions::average::interpolate
 (
     const volScalarField& eps,
     const surfaceScalarField&

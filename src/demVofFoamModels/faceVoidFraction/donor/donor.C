@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace faceVoidFractions
 {
     defineTypeNameAndDebug(donor, 0);
     addToRunTimeSelectionTable(faceVoidFraction, donor, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::faceVoidFractions::donor::donor
+Foam::demVof::faceVoidFractions::donor::donor
 (
     const dictionary& dict,
     const fvMesh& mesh
@@ -42,7 +45,7 @@ Foam::faceVoidFractions::donor::donor
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::surfaceScalarField>
-Foam::faceVoidFractions::donor::interpolate
+Foam::demVof::faceVoidFractions::donor::interpolate
 (
     const volScalarField& eps,
     const surfaceScalarField& phi

@@ -17,14 +17,17 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
     defineTypeNameAndDebug(faceVoidFraction, 0);
     defineRunTimeSelectionTable(faceVoidFraction, dictionary);
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::faceVoidFraction::faceVoidFraction
+Foam::demVof::faceVoidFraction::faceVoidFraction
 (
     const dictionary& dict,
     const fvMesh& mesh

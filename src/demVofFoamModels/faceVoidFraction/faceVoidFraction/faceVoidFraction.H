@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::faceVoidFraction
+    Foam::demVof::faceVoidFraction
 
 Description
     Run-time selectable face porosity eps_AD: the fraction of a face open to
@@ -46,6 +46,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 
 /*---------------------------------------------------------------------------*\
@@ -121,6 +123,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -16,7 +16,8 @@ License
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::autoPtr<Foam::faceVoidFraction> Foam::faceVoidFraction::New
+Foam::autoPtr<Foam::demVof::faceVoidFraction>
+Foam::demVof::faceVoidFraction::New
 (
     const dictionary& dict,
     const fvMesh& mesh

@@ -19,17 +19,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace faceVoidFractions
 {
     defineTypeNameAndDebug(minimum, 0);
     addToRunTimeSelectionTable(faceVoidFraction, minimum, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::faceVoidFractions::minimum::minimum
+Foam::demVof::faceVoidFractions::minimum::minimum
 (
     const dictionary& dict,
     const fvMesh& mesh
@@ -42,7 +45,7 @@ Foam::faceVoidFractions::minimum::minimum
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::surfaceScalarField>
-Foam::faceVoidFractions::minimum::interpolate
+Foam::demVof::faceVoidFractions::minimum::interpolate
 (
     const volScalarField& eps,
     const surfaceScalarField&

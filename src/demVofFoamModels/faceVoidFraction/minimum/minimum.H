@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::faceVoidFractions::minimum
+    Foam::demVof::faceVoidFractions::minimum
 
 Description
     Minimum face porosity, eps_AD = min(eps_D, eps_A) (the paper's choice
@@ -49,6 +49,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 namespace faceVoidFractions
 {
@@ -91,6 +93,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace faceVoidFractions
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -13,6 +13,7 @@ License
 
 #include "frozenBed.H"
 #include "convexPolyhedron.H"
+#include "cellBoxes.H"
 #include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -20,17 +21,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace particleCouplings
 {
     defineTypeNameAndDebug(frozenBed, 0);
     addToRunTimeSelectionTable(particleCoupling, frozenBed, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::particleCouplings::frozenBed::boxFractions
+void Foam::demVof::particleCouplings::frozenBed::boxFractions
 (
     const vector& shift,
     scalarField& sp
@@ -42,7 +46,10 @@ void Foam::particleCouplings::frozenBed::boxFractions
 
     forAll(boxes_, boxi)
     {
-        const boundBox bb(boxes_[boxi].min() + shift, boxes_[boxi].max() + shift);
+        const boundBox bb
+        (
+            boxes_[boxi].min() + shift, boxes_[boxi].max() + shift
+        );
         const List<convexPolyhedron::halfSpace> region
         (
             convexPolyhedron::box(bb.min(), bb.max())
@@ -71,9 +78,85 @@ void Foam::particleCouplings::frozenBed::boxFractions
 }
 
 
+void Foam::demVof::particleCouplings::frozenBed::readRegions
+(
+    const dictionary& dict
+)
+{
+    for (const dictionary& r : demVof::readNamedDicts(dict, "regions"))
+    {
+        demVof::checkKeywords
+        (
+            r,
+            wordList({"min", "max", "solidFraction"})
+        );
+
+        const boundBox bb(r.get<point>("min"), r.get<point>("max"));
+        if (bb.empty())
+        {
+            FatalIOErrorInFunction(r)
+                << "Region " << r.name() << ": 'min' must be below"
+                << " 'max' in every direction" << exit(FatalIOError);
+        }
+
+        boxes_.append(bb);
+        boxFraction_.append
+        (
+            demVof::readBounded(r, "solidFraction", 0, 0, 1, false, false)
+        );
+    }
+
+    cellBb_ = demVof::cellBoxes(mesh_);
+}
+
+
+void Foam::demVof::particleCouplings::frozenBed::readField
+(
+    const dictionary& dict
+)
+{
+    if (moving())
+    {
+        FatalIOErrorInFunction(dict)
+            << "A frozen bed read from the field particleFraction cannot"
+            << " move; give 'regions' in " << dict.name()
+            << " for a moving bed, or set 'velocity' to (0 0 0)"
+            << exit(FatalIOError);
+    }
+
+    fieldBed_.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "particleFraction",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_
+        )
+    );
+
+    const scalar spMin = gMin(fieldBed_().primitiveField());
+    const scalar spMax = gMax(fieldBed_().primitiveField());
+
+    if (spMin < 0 || spMax >= 1)
+    {
+        FatalErrorInFunction
+            << "Field " << fieldBed_().objectPath() << " has values in ["
+            << spMin << ", " << spMax << "]; a particle solid fraction"
+            << " must lie in [0, 1)" << exit(FatalError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleCouplings::frozenBed::frozenBed
+Foam::demVof::particleCouplings::frozenBed::frozenBed
 (
     const fvMesh& mesh,
     const dictionary& couplingDict
@@ -101,77 +184,11 @@ Foam::particleCouplings::frozenBed::frozenBed
 
     if (dict.found("regions"))
     {
-        for (const dictionary& r : demVof::readNamedDicts(dict, "regions"))
-        {
-            demVof::checkKeywords
-            (
-                r,
-                wordList({"min", "max", "solidFraction"})
-            );
-
-            const boundBox bb(r.get<point>("min"), r.get<point>("max"));
-            if (bb.empty())
-            {
-                FatalIOErrorInFunction(r)
-                    << "Region " << r.name() << ": 'min' must be below"
-                    << " 'max' in every direction" << exit(FatalIOError);
-            }
-
-            boxes_.append(bb);
-            boxFraction_.append
-            (
-                demVof::readBounded(r, "solidFraction", 0, 0, 1, false, false)
-            );
-        }
-
-        cellBb_.setSize(mesh_.nCells());
-        forAll(cellBb_, celli)
-        {
-            cellBb_[celli] = boundBox(mesh_.cells()[celli].points
-            (
-                mesh_.faces(),
-                mesh_.points()
-            ), false);
-        }
+        readRegions(dict);
     }
     else
     {
-        if (moving())
-        {
-            FatalIOErrorInFunction(dict)
-                << "A frozen bed read from the field particleFraction cannot"
-                << " move; give 'regions' in " << dict.name()
-                << " for a moving bed, or set 'velocity' to (0 0 0)"
-                << exit(FatalIOError);
-        }
-
-        fieldBed_.reset
-        (
-            new volScalarField
-            (
-                IOobject
-                (
-                    "particleFraction",
-                    mesh_.time().timeName(),
-                    mesh_,
-                    IOobject::MUST_READ,
-                    IOobject::NO_WRITE,
-                    false
-                ),
-                mesh_
-            )
-        );
-
-        const scalar spMin = gMin(fieldBed_().primitiveField());
-        const scalar spMax = gMax(fieldBed_().primitiveField());
-
-        if (spMin < 0 || spMax >= 1)
-        {
-            FatalErrorInFunction
-                << "Field " << fieldBed_().objectPath() << " has values in ["
-                << spMin << ", " << spMax << "]; a particle solid fraction"
-                << " must lie in [0, 1)" << exit(FatalError);
-        }
+        readField(dict);
     }
 
     Info<< "Frozen bed: particle diameter " << d_ << " m, velocity "
@@ -182,7 +199,7 @@ Foam::particleCouplings::frozenBed::frozenBed
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::particleCouplings::frozenBed::advance
+void Foam::demVof::particleCouplings::frozenBed::advance
 (
     volScalarField& particleFraction
 )
@@ -201,7 +218,7 @@ void Foam::particleCouplings::frozenBed::advance
 }
 
 
-void Foam::particleCouplings::frozenBed::setExchange
+void Foam::demVof::particleCouplings::frozenBed::setExchange
 (
     const fluidState& fluid,
     const volScalarField& epsP,

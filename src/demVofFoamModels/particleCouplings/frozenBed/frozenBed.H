@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::particleCouplings::frozenBed
+    Foam::demVof::particleCouplings::frozenBed
 
 Description
     A bed of particles that do not respond to the fluid: a prescribed
@@ -70,6 +70,8 @@ SourceFiles
 
 namespace Foam
 {
+namespace demVof
+{
 namespace particleCouplings
 {
 
@@ -109,6 +111,12 @@ class frozenBed
 
         //- Solid fraction of the boxes translated by shift
         void boxFractions(const vector& shift, scalarField& sp) const;
+
+        //- Read the bed's boxes and their solid fractions
+        void readRegions(const dictionary& dict);
+
+        //- Read the bed from the field particleFraction of the start time
+        void readField(const dictionary& dict);
 
 
 public:
@@ -154,6 +162,7 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace particleCouplings
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -18,17 +18,20 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
 namespace particleCouplings
 {
     defineTypeNameAndDebug(noParticles, 0);
     addToRunTimeSelectionTable(particleCoupling, noParticles, dictionary);
 }
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleCouplings::noParticles::noParticles
+Foam::demVof::particleCouplings::noParticles::noParticles
 (
     const fvMesh& mesh,
     const dictionary& couplingDict

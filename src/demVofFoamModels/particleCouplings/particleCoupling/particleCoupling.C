@@ -17,14 +17,17 @@ License
 
 namespace Foam
 {
+namespace demVof
+{
     defineTypeNameAndDebug(particleCoupling, 0);
     defineRunTimeSelectionTable(particleCoupling, dictionary);
+} // End namespace demVof
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::particleCoupling::particleCoupling
+Foam::demVof::particleCoupling::particleCoupling
 (
     const fvMesh& mesh,
     const dictionary& couplingDict

@@ -10,7 +10,7 @@ License
     GNU General Public License version 3 or later, as OpenFOAM is.
 
 Class
-    Foam::particleCoupling
+    Foam::demVof::particleCoupling
 
 Description
     Run-time selectable source of moving solid: what occupies the cells
@@ -47,6 +47,8 @@ SourceFiles
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
+{
+namespace demVof
 {
 
 /*---------------------------------------------------------------------------*\
@@ -119,6 +121,14 @@ public:
         //- Does the particle solid fraction change in time?
         virtual bool moving() const = 0;
 
+        //- The keywords of the voidFraction dictionary this coupling
+        //  allows (checked by solidPhase); empty: its own void fraction
+        //  model reads and checks the dictionary
+        virtual wordList voidFractionKeywords() const
+        {
+            return wordList({"minimum", "staticMinimum"});
+        }
+
         //- Does the coupling restrict the CFD time step?
         virtual bool constrainsDeltaT() const
         {
@@ -177,6 +187,7 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+} // End namespace demVof
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

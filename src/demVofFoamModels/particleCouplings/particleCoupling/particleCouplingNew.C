@@ -15,7 +15,8 @@ License
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
-Foam::autoPtr<Foam::particleCoupling> Foam::particleCoupling::New
+Foam::autoPtr<Foam::demVof::particleCoupling>
+Foam::demVof::particleCoupling::New
 (
     const word& modelType,
     const fvMesh& mesh,
