@@ -29,8 +29,11 @@ Benchmarks:
             the same simulated time.
 
 Results go to bench/results/<name>.json and .md with the machine's
-description.  Timing is the solver's own ExecutionTime (CPU seconds), from
-the first time step to the last, so start-up and mesh reading do not count.
+description.  Timing is the CPU time after each step that OpenFOAM's
+timeInfo function object writes (the solver's ExecutionTime), from the
+first time step to the last, so start-up and mesh reading do not count;
+other numbers come from the solvers' data files (postProcessing), never
+from their logs.
 """
 
 import argparse
@@ -77,13 +80,54 @@ def run(cmd, cwd, log):
     return (Path(cwd) / ("log." + log)).read_text()
 
 
-def step_times(logtext):
-    """(number of time steps, CPU seconds from the first step to the end)."""
-    times = [float(x) for x in
-             re.findall(r"^ExecutionTime = (\S+) s", logtext, re.M)]
-    if len(times) < 2:
-        raise RuntimeError("no ExecutionTime lines in the log")
-    return len(times) - 1, times[-1] - times[0]
+# OpenFOAM's timeInfo function object: the CPU time after every step
+TIMING = """
+functions
+{
+    timing
+    {
+        type            timeInfo;
+        libs            ("libutilityFunctionObjects.so");
+        writeControl    timeStep;
+        writeInterval   1;
+    }
+}
+"""
+
+
+def add_timing(case):
+    """Add the timing function object to a case's controlDict (merged with
+    its functions)."""
+    cd = Path(case) / "system" / "controlDict"
+    cd.write_text(cd.read_text() + TIMING)
+
+
+def read_table(path):
+    """The numbers of a postProcessing file ('#' comments; vectors' brackets
+    dropped)."""
+    rows = [[float(x) for x in l.replace("(", " ").replace(")", " ").split()]
+            for l in Path(path).read_text().splitlines()
+            if l.strip() and not l.startswith("#")]
+    if not rows:
+        raise RuntimeError("no data in %s" % path)
+    return rows
+
+
+def step_times(case):
+    """(number of time steps, CPU seconds from the first step to the end),
+    from the timing function object."""
+    cpu = [r[1] for r in read_table(Path(case) / "postProcessing" / "timing"
+                                    / "0" / "timeInfo.dat")]
+    if len(cpu) < 2:
+        raise RuntimeError("fewer than two steps timed in %s" % case)
+    return len(cpu) - 1, cpu[-1] - cpu[0]
+
+
+def coupled_steps(case):
+    """The rows of postProcessing/DEM/0/coupling.dat (one per CFD step, the
+    start first)."""
+    return read_table(Path(case) / "postProcessing" / "DEM" / "0"
+                      / "coupling.dat")
 
 
 def damBreak_case(work, refine, endTime):
@@ -109,6 +153,7 @@ def damBreak_case(work, refine, endTime):
     subprocess.run(["foamDictionary", "-entry", "writeInterval", "-set",
                     str(endTime), "system/controlDict"], cwd=case,
                    check=True, stdout=subprocess.DEVNULL)
+    add_timing(case)
     run(["blockMesh"], case, "blockMesh")
     shutil.copy(case / "0" / "alpha.water.orig", case / "0" / "alpha.water")
     run(["setFields"], case, "setFields")
@@ -119,8 +164,9 @@ def bench_fluid(args):
     work = Path(args.work) / "fluid"
     work.mkdir(parents=True, exist_ok=True)
     base = damBreak_case(work, args.refine, args.endTime)
-    ncells = int(re.search(r"nCells: (\d+)",
-                           (base / "log.blockMesh").read_text()).group(1))
+    ncells = int(re.search(r"nCells:\s*(\d+)",
+                           (base / "constant" / "polyMesh" / "owner")
+                           .read_text()).group(1))
     solvers = ["interFoam", "demVofFoam"]
     per_step = {s: [] for s in solvers}
     steps = {}
@@ -131,8 +177,8 @@ def bench_fluid(args):
             if case.exists():
                 shutil.rmtree(case)
             shutil.copytree(base, case)
-            text = run([solver], case, solver)
-            n, cpu = step_times(text)
+            run([solver], case, solver)
+            n, cpu = step_times(case)
             steps.setdefault(solver, n)
             if n != steps[solver]:
                 raise RuntimeError("%s took %d steps, before %d"
@@ -157,8 +203,8 @@ def bench_fluid(args):
     }
     md = ["# fluid: demVofFoam with no solids against interFoam", "",
           "damBreak refined %dx%d (%d cells) to t = %g s, %d alternating "
-          "runs each; CPU seconds per time step (ExecutionTime, first step "
-          "to last)." % (args.refine, args.refine, ncells, args.endTime,
+          "runs each; CPU seconds per time step (timeInfo's cpuTime, first "
+          "step to last)." % (args.refine, args.refine, ncells, args.endTime,
                          args.repeats), "",
           "| solver | steps | median s/step | runs |",
           "| --- | --- | --- | --- |"]
@@ -177,14 +223,13 @@ def bench_fluid(args):
 SPLIT = ("DEM", "mapping", "forces", "exchange", "fluid")
 
 
-def coupling_split(logtext):
+def coupling_split(case):
     """Summed seconds of each part of the coupled steps (the solver's own
-    timers, printed at every coupling), over the time steps only."""
-    rows = re.findall(r"time: DEM (\S+) s, mapping (\S+) s, forces (\S+) s,"
-                      r" exchange (\S+) s, fluid (\S+) s", logtext)
-    rows = [[float(x) for x in r] for r in rows][1:]    # not the start
+    timers, in coupling.dat's last five columns), over the time steps only
+    (not the start)."""
+    rows = [r[-5:] for r in coupled_steps(case)[1:]]
     if not rows:
-        raise RuntimeError("no coupling timers in the log")
+        raise RuntimeError("no coupled steps in %s" % case)
     return {k: sum(r[i] for r in rows) for i, k in enumerate(SPLIT)}
 
 
@@ -198,7 +243,7 @@ def watts_case(work, variant):
     if case.exists():
         shutil.rmtree(case)
     shutil.copytree(src, case)
-    args = ["./Allrun", "-prepare"] + (["-short"] if variant == "short" else [])
+    args = ["./Allrun", "-prepare"] + (["-test"] if variant == "short" else [])
     print("  preparing the Watts case (%s): mesh, settling" % variant,
           flush=True)
     run(args, case, "Allrun")
@@ -213,6 +258,7 @@ def slide_copy(base, work, name, endTime, particles=True):
         "settle", "log.*", "postProcessing", "VTK", "processor*"))
     (case / "system" / "controlDict.variant").write_text(
         "endTime %g; writeInterval 100;\n" % endTime)
+    add_timing(case)
     if not particles:
         (case / "constant" / "couplingProperties").write_text(
             "FoamFile { version 2.0; format ascii; class dictionary;"
@@ -244,11 +290,11 @@ def bench_coupling(args):
 
     def run_one(v, rep):
         case = slide_copy(base, work, v, T, particles=(v == "coupled"))
-        text = run(["demVofFoam"], case, "demVofFoam")
-        n, cpu = step_times(text)
+        run(["demVofFoam"], case, "demVofFoam")
+        n, cpu = step_times(case)
         res = {"steps": n, "seconds_per_step": cpu / n}
         if v == "coupled":
-            split = coupling_split(text)
+            split = coupling_split(case)
             res["split_seconds_per_step"] = {k: x / n for k, x in
                                              split.items()}
         print("  %-9s run %d: %d steps, %.4f s/step"
@@ -278,7 +324,7 @@ def bench_coupling(args):
     md = ["# coupling: the Watts slide coupled and uncoupled", "",
           "Full-stiffness grains (table 1, DEM step 5e-7 s), %g s of the "
           "slide from the settled pile, %d alternating runs each; CPU "
-          "seconds per time step (ExecutionTime, first step to last)."
+          "seconds per time step (timeInfo's cpuTime, first step to last)."
           % (T, args.repeats), "",
           "| run | steps | median s/step |", "| --- | --- | --- |"]
     for v in ("coupled", "uncoupled"):
@@ -313,6 +359,7 @@ def scaling_case(work, name, n, layers):
         "set atom * diameter 0.002 density 2500" % top,
         ENDTIME=0.02, DELTAT=1e-3, MAXDELTAT=1e-3, WRITEINTERVAL=1,
         VOIDFRACTION="kernel", DEMDT=1e-4, SKIN=0.0005)
+    add_timing(case.path)
     run(["blockMesh"], case.path, "blockMesh")
     return case.path
 
@@ -325,12 +372,11 @@ def bench_scaling(args):
     rows = []
     for label, n, layers in cases:
         path = scaling_case(work, label.replace(" ", "_"), n, layers)
-        text = run(["demVofFoam"], path, "demVofFoam")
-        steps, cpu = step_times(text)
-        split = coupling_split(text)
+        run(["demVofFoam"], path, "demVofFoam")
+        steps, cpu = step_times(path)
+        split = coupling_split(path)
         cells = 4 * n**3
-        grains = int(re.search(r"DEM: LIGGGHTS .*?, (\d+) particles",
-                               text).group(1))
+        grains = int(coupled_steps(path)[0][1])
         row = {"case": label, "cells": cells, "grains": grains,
                "steps": steps, "seconds_per_step": cpu / steps,
                "split_seconds_per_step": {k: v / steps
@@ -378,14 +424,14 @@ def bench_parallel(args):
         case = slide_copy(base, work, v.replace(" ", "_"), T)
         t0 = time.time()
         if v == "1 rank":
-            text = run(["demVofFoam"], case, "demVofFoam")
+            run(["demVofFoam"], case, "demVofFoam")
         else:
             run(["decomposePar"], case, "decomposePar")
             t0 = time.time()
-            text = run(["mpirun", "--oversubscribe", "-np", "2", "demVofFoam",
-                        "-parallel"], case, "demVofFoam")
+            run(["mpirun", "--oversubscribe", "-np", "2", "demVofFoam",
+                 "-parallel"], case, "demVofFoam")
         wall = time.time() - t0
-        n, cpu = step_times(text)
+        n, cpu = step_times(case)
         print("  %-7s run %d: %d steps, %.1f s wall, %.4f s/step (rank 0)"
               % (v, rep + 1, n, wall, cpu / n), flush=True)
         return {"steps": n, "wall": wall, "seconds_per_step": cpu / n}
@@ -412,6 +458,22 @@ def bench_parallel(args):
            "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
     write(result, md, "parallel")
     return True
+
+
+# OpenFOAM's cloudInfo function object: MPPICInterFoam's parcels per step
+PARCELS = """
+functions
+{
+    parcels
+    {
+        type            cloudInfo;
+        libs            ("liblagrangianFunctionObjects.so");
+        clouds          (kinematicCloud);
+        writeControl    timeStep;
+        writeInterval   1;
+    }
+}
+"""
 
 
 def mppic_case(base, work, endTime):
@@ -441,6 +503,9 @@ def mppic_case(base, work, endTime):
     subprocess.run(["foamDictionary", "-entry", "functions", "-remove",
                     "system/controlDict"], cwd=case, check=True,
                    stdout=subprocess.DEVNULL)
+    add_timing(case)
+    cd = case / "system" / "controlDict"
+    cd.write_text(cd.read_text() + PARCELS)
     vtks = sorted((base / "settle" / "VTK" / "particles").glob("*.vtk"),
                   key=lambda p: float(p.stem.split("_")[-1]))
     points = pyvista.read(str(vtks[-1])).points
@@ -459,16 +524,16 @@ def bench_mppic(args):
     def run_one(v, rep):
         if v == "demVofFoam":
             case = slide_copy(base, work, v, T)
-            text = run(["demVofFoam"], case, "demVofFoam")
+            run(["demVofFoam"], case, "demVofFoam")
         else:
             case, n = mppic_case(base, work, T)
-            text = run(["MPPICInterFoam"], case, "MPPICInterFoam")
-            counts = re.findall(r"Current number of parcels\s*=\s*(\d+)",
-                                text)
-            if not counts or int(counts[-1]) != n:
-                raise RuntimeError("MPPICInterFoam carries %s parcels, not %d"
-                                   % (counts[-1] if counts else "no", n))
-        n, cpu = step_times(text)
+            run(["MPPICInterFoam"], case, "MPPICInterFoam")
+            carried = read_table(case / "postProcessing" / "parcels" / "0"
+                                 / "kinematicCloud.dat")[-1][1]
+            if int(carried) != n:
+                raise RuntimeError("MPPICInterFoam carries %d parcels, not %d"
+                                   % (carried, n))
+        n, cpu = step_times(case)
         print("  %-14s run %d: %d steps, %.1f s CPU"
               % (v, rep + 1, n, cpu), flush=True)
         return {"steps": n, "cpu": cpu}

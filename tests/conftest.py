@@ -40,7 +40,7 @@ def workdir(tmp_path_factory, env):
 def tutorial(workdir):
     """Run a tutorial's short variant once: tutorial("landslide/watts1997").
 
-    The tutorial's Allrun is called with -short; the returned foam.Case is
+    The tutorial's Allrun is called with -test; the returned foam.Case is
     the finished case.
     """
     done = {}
@@ -51,7 +51,7 @@ def tutorial(workdir):
             src = foam.TUTORIALS / name
             dst = workdir / ("tutorial_" + "_".join(key).replace("/", "_"))
             case = foam.Case.copy(src, dst)
-            case.run("./Allrun", "-short", *args, log="Allrun")
+            case.run("./Allrun", "-test", *args, log="Allrun")
             done[key] = case
         return done[key]
 

@@ -148,10 +148,54 @@ def particle_series(case):
     return [(t, read_particles(f)) for t, f in sorted(files)]
 
 
-def coupling_balance(text):
-    """Relative drag balance |particles + fluid|/|drag| of every coupling."""
-    return foam.log_values(text, r"balance \|particles \+ fluid\|/\|drag\| "
-                                 r"= (\S+)")
+# Columns of postProcessing/DEM/<time>/coupling.dat (vectors take three)
+COUPLING = dict(time=0, grains=1, outside=2, removed=3, minEpsP=4,
+                F=slice(5, 8), drag=slice(8, 11), dragFluid=slice(11, 14),
+                balance=14, DEM=15, mapping=16, forces=17, exchange=18,
+                fluid=19)
+
+
+def coupling(case, start="0"):
+    """The rows of postProcessing/DEM/<start>/coupling.dat, one per CFD
+    step: index them with COUPLING."""
+    return foam.read_dat(Path(case.path) / "postProcessing" / "DEM" / start
+                         / "coupling.dat")
+
+
+def coupled_time(case):
+    """The time of the last step written to coupling.dat (any start time)
+    while a run goes on; None before the first."""
+    last = None
+    for f in (Path(case.path) / "postProcessing" / "DEM").glob(
+            "*/coupling.dat"):
+        text = f.read_text()
+        lines = [l for l in text[:text.rfind("\n") + 1].splitlines()
+                 if l and not l.startswith("#")]
+        if lines:
+            t = float(lines[-1].split()[0])
+            last = t if last is None else max(last, t)
+    return last
+
+
+def removals(case, start="0"):
+    """[(DEM step, tags)] from postProcessing/DEM/<start>/
+    removedParticles.dat."""
+    path = (Path(case.path) / "postProcessing" / "DEM" / start
+            / "removedParticles.dat")
+    out = []
+    for line in path.read_text().splitlines():
+        if line.startswith("#"):
+            continue
+        f = line.split("\t")
+        tags = [int(t) for t in f[3].split()]
+        assert len(tags) == int(f[2])
+        out.append((int(f[1]), tags))
+    return out
+
+
+def coupling_balance(case, start="0"):
+    """Relative drag balance |particles + fluid|/|drag| of every step."""
+    return coupling(case, start)[:, COUPLING["balance"]]
 
 
 def cd_schiller_naumann(Re):

@@ -127,6 +127,12 @@ class Case:
                         str(file)], cwd=self.path, check=True,
                        stdout=subprocess.DEVNULL)
 
+    def add_liquid_output(self):
+        """Add the liquidVolume and alphaBounds function objects to
+        system/controlDict (merged with its functions)."""
+        cd = self.path / "system" / "controlDict"
+        cd.write_text(cd.read_text() + LIQUID_FUNCTIONS)
+
     def times(self):
         """The time directories, as floats, sorted (0 included)."""
         out = []
@@ -212,17 +218,54 @@ def log_values(text, pattern, group=1):
                      for m in re.finditer(pattern, text)])
 
 
-def liquid_volume_history(text):
-    """(volume, relative change) per time step from a demVofFoam log."""
-    rows = re.findall(r"Liquid volume = (\S+) m\^3, relative change since "
-                      r"start = (\S+)", text)
-    return np.array(rows, float).reshape(-1, 2)
+# OpenFOAM's function objects for the liquid, every time step: its volume
+# sum(eps alpha V) and the bounds of alpha (Case.add_liquid_output)
+LIQUID_FUNCTIONS = """
+functions
+{
+    liquidVolume
+    {
+        type            volFieldValue;
+        libs            ("libfieldFunctionObjects.so");
+        fields          (alpha.water);
+        operation       weightedVolIntegrate;
+        weightField     voidFraction;
+        regionType      all;
+        writeFields     false;
+        log             false;
+        writePrecision  15;
+        writeControl    timeStep;
+        writeInterval   1;
+    }
+    alphaBounds
+    {
+        type            fieldMinMax;
+        libs            ("libfieldFunctionObjects.so");
+        fields          (alpha.water);
+        location        false;
+        log             false;
+        writePrecision  15;
+        writeControl    timeStep;
+        writeInterval   1;
+    }
+}
+"""
 
 
-def alpha_bounds(text):
-    rows = re.findall(r"Min\(alpha\.\w+\) = (\S+)\s+Max\(alpha\.\w+\) = "
-                      r"(\S+)", text)
-    return np.array(rows, float).reshape(-1, 2)
+def liquid_volume(case, start="0"):
+    """(time, liquid volume) after every step, from the liquidVolume
+    function object (Case.add_liquid_output)."""
+    data = read_dat(Path(case.path) / "postProcessing" / "liquidVolume"
+                    / start / "volFieldValue.dat")
+    return data[:, 0], data[:, 1]
+
+
+def alpha_bounds(case, start="0"):
+    """(min, max) of alpha after every step, from the alphaBounds function
+    object (Case.add_liquid_output)."""
+    data = read_dat(Path(case.path) / "postProcessing" / "alphaBounds"
+                    / start / "fieldMinMax.dat")
+    return data[:, 1:3]
 
 
 def read_dat(path):

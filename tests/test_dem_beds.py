@@ -72,7 +72,7 @@ def test_frozen_bed_drag_balance(frozenDEMBed):
     """The drag on the grains equals minus what the fluid receives, to
     round-off, at every coupling."""
     case, _ = frozenDEMBed
-    assert np.max(dem.coupling_balance(case.log("demVofFoam"))) < 1e-12
+    assert np.max(dem.coupling_balance(case)) < 1e-12
 
 
 # --------------------------------------------------------------------------

@@ -91,5 +91,4 @@ def test_hindered_settling_velocity(suspension):
 def test_suspension_drag_balance(suspension):
     """Every coupling, the drag on the grains and its reaction on the fluid
     cancel to round-off (1e-12 relative)."""
-    text = suspension.log("demVofFoam")
-    assert np.max(dem.coupling_balance(text)) < 1e-12
+    assert np.max(dem.coupling_balance(suspension)) < 1e-12

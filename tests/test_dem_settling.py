@@ -62,7 +62,7 @@ def test_drag_balance(settling):
     """Every coupling: the fluid receives exactly the opposite of the drag
     on the grain (relative imbalance below 1e-12)."""
     _, case = settling
-    balance = dem.coupling_balance(case.log("demVofFoam"))
+    balance = dem.coupling_balance(case)
     assert len(balance) > 100
     assert np.max(balance) < 1e-12
 
@@ -72,10 +72,6 @@ def test_buoyancy_at_rest(settling):
     force is exactly its buoyancy rho g V (pressure gradient only)."""
     name, case = settling
     c = CASES[name]
-    text = case.log("demVofFoam")
-    import re
-    first = re.search(r"fluid force on particles \((\S+) (\S+) (\S+)\) N",
-                      text)
+    first = dem.coupling(case)[0, dem.COUPLING["F"]]
     V = np.pi / 6 * c["d"]**3
-    assert float(first.group(3)) == pytest.approx(dem.RHO * dem.G * V,
-                                                  rel=1e-9)
+    assert first[2] == pytest.approx(dem.RHO * dem.G * V, rel=1e-9)

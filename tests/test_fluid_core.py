@@ -292,22 +292,24 @@ faceVoidFraction
     type        %s;
 }
 """ % model)
+    case.add_liquid_output()
     case.run("demVofFoam")
     return case
 
 
 def test_liquid_volume_conserved(movingBed):
     """Liquid volume sum(eps alpha V) conserved to 1e-8 relative over the
-    whole run (the issue's bound; round-off is about 1e-14)."""
-    history = foam.liquid_volume_history(movingBed.log("demVofFoam"))
-    assert len(history) > 50
-    assert np.max(np.abs(history[:, 1])) < 1e-8
+    whole run (the issue's bound; round-off is about 1e-14), from the
+    first step's on."""
+    t, v = foam.liquid_volume(movingBed)
+    assert len(v) > 50
+    assert np.max(np.abs(v / v[0] - 1)) < 1e-8
 
 
 def test_liquid_fraction_bounded(movingBed):
     """alpha stays in [0, 1] within 1e-6 while the bed moves through the
     interface (MULES bounds; the flux is made consistent with d(eps)/dt)."""
-    bounds = foam.alpha_bounds(movingBed.log("demVofFoam"))
+    bounds = foam.alpha_bounds(movingBed)
     assert bounds[:, 0].min() > -1e-6
     assert bounds[:, 1].max() < 1 + 1e-6
 

@@ -4,7 +4,6 @@ MPI ranks, runs to its end without memory growth and conserves liquid.
 About 6 minutes on two cores; ``bin/test -m slow`` runs it."""
 
 import os
-import re
 
 import numpy as np
 import pytest
@@ -27,17 +26,16 @@ def wattsFull(workdir):
 
 
 def memory(case):
-    """(time, resident MB, peak resident MB) of each report in the log."""
-    rows = re.findall(r"Memory at t = (\S+): resident (\d+) MB, peak "
-                      r"resident (\d+) MB", case.log("demVofFoam"))
-    return np.array([[float(a), float(b), float(c)] for a, b, c in rows])
+    """(time, resident MB, peak resident MB) of each write, from the memory
+    function object."""
+    return demvofplot.read_series(case.path, "memory", "memoryUsage.dat")
 
 
 def test_runs_to_the_end(wattsFull):
     """The last step ends at the end time, 4 s, within the 0.3 ms by which
     the adjustable steps' times are offset from round numbers."""
     text = wattsFull.log("demVofFoam")
-    times = [float(x) for x in re.findall(r"^Time = (\S+)$", text, re.M)]
+    times, _ = demvofplot.liquid_volume(wattsFull.path)
     assert times[-1] == pytest.approx(4, abs=1e-3)
     assert "\nEnd" in text
 
@@ -48,9 +46,9 @@ def test_memory_does_not_grow(wattsFull):
     nothing grows with steps, writes or DEM restarts."""
     m = memory(wattsFull)
     assert len(m) > 30 and m[-1, 0] > 3.9
-    first_write = m[1]
+    first_write = m[0]
     assert m[-1, 2] <= 1.02 * first_write[2]
-    assert np.max(m[1:, 1]) <= 1.02 * first_write[1]
+    assert np.max(m[:, 1]) <= 1.02 * first_write[1]
 
 
 def test_liquid_budget(wattsFull):

@@ -187,8 +187,9 @@ def test_reconstructed_restart_continues_in_serial(parallel, workdir):
 
 
 def run_and_signal(case, sig, after, np=1):
-    """Start demVofFoam, send sig once the log passes t = after; return the
-    exit status and the log."""
+    """Start demVofFoam, send sig once a step past t = after has coupled
+    (postProcessing/DEM/*/coupling.dat); return the exit status and the
+    log."""
     logfile = case.path / "log.demVofFoam"
     args = ["demVofFoam"]
     if np > 1:
@@ -200,9 +201,8 @@ def run_and_signal(case, sig, after, np=1):
                                 env=dict(os.environ, PWD=str(case.path)))
         deadline = time.time() + 300
         while time.time() < deadline and proc.poll() is None:
-            times = re.findall(r"^Time = (\S+)", logfile.read_text(),
-                               re.MULTILINE)
-            if times and float(times[-1]) > after:
+            t = dem.coupled_time(case)
+            if t is not None and t > after:
                 break
             time.sleep(0.2)
         assert proc.poll() is None, "the run ended before the signal"
@@ -282,22 +282,24 @@ def test_grains_leaving_through_open_boundary(workdir):
         ENDTIME=0.5, DELTAT=1e-3, MAXDELTAT=2e-3, WRITEINTERVAL=0.25,
         VOIDFRACTION="divided")
     dem.open_bottom(case, L)
+    case.add_liquid_output()
     case.run("blockMesh")
     case.run("demVofFoam")
-    log = case.log("demVofFoam")
-    removed = foam.log_values(log, r"removed (\d+) particles that left")
-    total = foam.log_values(log, r"particles that left the fluid mesh \((\d+)")
-    n0 = int(re.search(r"DEM: LIGGGHTS .*?, (\d+) particles", log).group(1))
+    removed = dem.removals(case)
+    steps = dem.coupling(case)
+    n0 = int(steps[0, dem.COUPLING["grains"]])
     assert n0 == 18
-    assert removed.sum() == n0 and total[-1] == n0
+    assert sum(len(tags) for _, tags in removed) == n0
+    assert steps[-1, dem.COUPLING["removed"]] == n0
+    assert steps[-1, dem.COUPLING["grains"]] == 0
     t, parts = final_particles(case)
     assert parts.get("id", np.array([])).size == 0
     # the water that came in through the outlet took the grains' place:
     # the liquid volume grew by exactly their volume (1e-6: the solver's
     # tolerances)
-    vol = foam.liquid_volume_history(log)
+    t, vol = foam.liquid_volume(case)
     grains = n0 * np.pi / 6 * 0.002**3
-    gained = vol[-1, 0] - vol[0, 0] / (1 + vol[0, 1])
+    gained = vol[-1] - vol[0]
     assert gained == pytest.approx(grains, rel=1e-6)
 
 
@@ -320,10 +322,10 @@ def test_packing_at_void_fraction_floor_is_stable(workdir):
     cp = case.path / "constant/couplingProperties"
     cp.write_text(cp.read_text().replace("type        divided;",
                                          "type        divided;\n    minimum 0.6;"))
+    case.add_liquid_output()
     case.run("blockMesh")
     case.run("demVofFoam")
-    log = case.log("demVofFoam")
-    mins = foam.log_values(log, r"min\(eps_p\) (\S+)")
+    mins = dem.coupling(case)[:, dem.COUPLING["minEpsP"]]
     assert np.min(mins) == pytest.approx(0.6, abs=1e-12)
     V = case.cell_volumes()
     grains = 729 * np.pi / 6 * 0.002**3
@@ -333,10 +335,10 @@ def test_packing_at_void_fraction_floor_is_stable(workdir):
         assert case.field("alpha.water", t).min() > 0.999
     U = case.field("U")
     assert np.max(np.linalg.norm(U, axis=1)) < 2e-2
-    bal = dem.coupling_balance(log)
+    bal = dem.coupling_balance(case)
     assert np.max(bal) < 1e-10
-    vol = foam.liquid_volume_history(log)
-    assert np.max(np.abs(vol[:, 1])) < 1e-9
+    t, vol = foam.liquid_volume(case)
+    assert np.max(np.abs(vol / vol[0] - 1)) < 1e-9
 
 
 @pytest.fixture(scope="module")

@@ -70,24 +70,10 @@ def coupled(workdir):
     return case
 
 
-def removals(case):
-    """[(DEM step, tags)] from postProcessing/DEM/0/removedParticles.dat."""
-    path = case.path / "postProcessing" / "DEM" / "0" / "removedParticles.dat"
-    out = []
-    for line in path.read_text().splitlines():
-        if line.startswith("#"):
-            continue
-        f = line.split("\t")
-        tags = [int(t) for t in f[3].split()]
-        assert len(tags) == int(f[2])
-        out.append((int(f[1]), tags))
-    return out
-
-
 def test_some_grains_removed_some_stay(coupled):
     """The case does what it is for: grains removed at two steps or more,
     and grains left at the end."""
-    events = removals(coupled)
+    events = dem.removals(coupled)
     gone = sum(len(t) for _, t in events)
     assert len(events) >= 2 and 0 < gone < 27
     _, last = dem.particle_series(coupled)[-1]
@@ -99,7 +85,7 @@ def test_remaining_grains_as_liggghts_alone(coupled):
     the same grains at the same steps and then running with set-up: the
     grains left at the end are where the coupled run has them, within
     1e-9 m, more than 100 DEM steps after the last removal."""
-    events = removals(coupled)
+    events = dem.removals(coupled)
     total = int(round(END / DEMDT))
     assert total - events[-1][0] > 100
     p = coupled.path

@@ -111,6 +111,7 @@ def slopeTank(workdir):
     removed with subsetMesh), filled from the bottom for 5 s."""
     case = foam.Case.copy(foam.CASES / "slopeTank", workdir / "slopeTank")
     case.prepare_slope_tank()
+    case.add_liquid_output()
     case.run("demVofFoam")
     return case
 
@@ -124,9 +125,10 @@ def analytic_level():
 def test_slope_liquid_volume(slopeTank):
     """Liquid volume = initial + inflow, to 1e-9 relative (the inlet's
     liquid fraction is 1 and its face porosity 1)."""
-    history = foam.liquid_volume_history(slopeTank.log("demVofFoam"))
+    t, v = foam.liquid_volume(slopeTank)
+    assert t[-1] == pytest.approx(DURATION)
     expected = open_area(H0) * 0.01 + INFLOW * DURATION
-    assert history[-1, 0] == pytest.approx(expected, rel=1e-9)
+    assert v[-1] == pytest.approx(expected, rel=1e-9)
 
 
 def test_level_rises_as_volume_says(slopeTank):
@@ -157,7 +159,7 @@ def test_shoreline_moves_up_the_slope(slopeTank):
 
 
 def test_slope_liquid_fraction_bounded(slopeTank):
-    bounds = foam.alpha_bounds(slopeTank.log("demVofFoam"))
+    bounds = foam.alpha_bounds(slopeTank)
     assert bounds[:, 0].min() > -1e-4
     assert bounds[:, 1].max() < 1 + 1e-6
 

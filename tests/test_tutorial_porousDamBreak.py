@@ -14,9 +14,7 @@ def case(tutorial):
 
 def test_liquid_volume_conserved(case):
     """Closed tank: sum(eps alpha V) constant to 1e-10 relative (round-off
-    is about 1e-14) in the log and in the liquidVolume function object."""
-    history = foam.liquid_volume_history(case.log("demVofFoam"))
-    assert np.max(np.abs(history[:, 1])) < 1e-10
+    is about 1e-14) in the tutorial's liquidVolume function object."""
     t, v = demvofplot.liquid_volume(case.path)
     assert t[-1] == pytest.approx(0.5)
     assert np.max(np.abs(v / v[0] - 1)) < 1e-10

@@ -50,7 +50,8 @@ def test_min_faces_stable_for_start_above_water(runs):
     flash to 2-3 m/s for a step.)"""
     text = (runs["above"] / "log.demVofFoam").read_text()
     assert "End" in text.splitlines()[-2:] or text.rstrip().endswith("End")
-    bounds = foam.alpha_bounds(text)
+    bounds = demvofplot.read_series(runs["above"], "alphaBounds",
+                                    "fieldMinMax.dat")[:, 1:3]
     assert bounds[:, 0].min() > -1e-3 and bounds[:, 1].max() < 1 + 1e-3
     weight = 101 * 2220 * np.pi / 6 * 0.012**3 * 9.81
     assert motion(runs["above"])["kineticEnergy"].max() < weight * 0.175

@@ -458,7 +458,7 @@ def test_endTime_not_overshot(workdir):
     case = box(workdir, "integrity_endTime", ENDTIME=0.0101, DEMDT=3e-5,
                WRITEINTERVAL=1)
     case.run("demVofFoam")
-    times = foam.log_values(case.log("demVofFoam"), r"(?m)^Time = (\S+)$")
+    times = dem.coupling(case)[:, 0]
     assert abs(times[-1] - 0.0101) <= 1.5e-5 + 1e-12
 
 
@@ -629,7 +629,8 @@ def test_deltaT_edit_during_a_run_is_used(workdir):
         proc = subprocess.Popen(["demVofFoam"], cwd=case.path, stdout=out,
                                 stderr=subprocess.STDOUT)
         for _ in range(600):
-            if "Time = 0.01\n" in logfile.read_text():
+            t = dem.coupled_time(case)
+            if t is not None and t >= 0.01 - 1e-9:
                 break
             proc.poll()
             assert proc.returncode is None
@@ -638,7 +639,7 @@ def test_deltaT_edit_during_a_run_is_used(workdir):
         assert proc.wait(timeout=300) == 0
     log = logfile.read_text()
     assert "deltaT = 0.001 s from" in log
-    times = foam.log_values(log, r"(?m)^Time = (\S+)$")
+    times = dem.coupling(case)[:, 0]
     steps = np.diff(times)
     assert steps[0] == pytest.approx(2e-4, rel=1e-9)
     assert steps[-1] == pytest.approx(1e-3, rel=1e-9)
