@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-import foam
+from demvof import foam
 
 
 def pytest_configure(config):

@@ -12,7 +12,7 @@ drag balance (rho_f - rho_p) g V = drag.
 import numpy as np
 import pytest
 
-import dem
+from demvof import dem
 
 CASES = {
     # density ratio rho_p / rho_f: 0.5 (m_a = m_p), 0.3 (m_a = 1.7 m_p)

@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import demvofplot
-import dem
+from demvof import plot as demvofplot
+from demvof import dem
 
 FIELDS = ("U", "p_rgh", "alpha.water", "phi", "voidFraction",
           "particleFraction")

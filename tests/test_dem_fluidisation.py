@@ -14,8 +14,8 @@ fluidisation velocity.
 import numpy as np
 import pytest
 
-import dem
-import foam
+from demvof import dem
+from demvof import foam
 
 D = 1e-3
 RHO_P = 2500

@@ -12,7 +12,7 @@ in which Richardson and Zaki measured.
 import numpy as np
 import pytest
 
-import dem
+from demvof import dem
 
 D = 5e-4
 RHO_P = 2500

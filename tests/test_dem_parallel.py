@@ -9,8 +9,8 @@
 import numpy as np
 import pytest
 
-import dem
-import foam
+from demvof import dem
+from demvof import foam
 
 D = 5e-4
 L = (0.01, 0.01, 0.03)

@@ -8,7 +8,7 @@ larger than it).
 import numpy as np
 import pytest
 
-import dem
+from demvof import dem
 
 CASES = {
     # d [m], density, box [m], cells, end time [s], max CFD step [s]

@@ -8,7 +8,7 @@ import re
 import numpy as np
 import pytest
 
-import foam
+from demvof import foam
 from test_fluid_core import coupling_properties, packed_bed, RHO, MU
 
 V_BED = 0.1     # bed velocity [m/s]
@@ -192,7 +192,7 @@ def test_min_face_porosity_is_the_smaller_of_the_two_cells(sinkingBed):
 
 
 def fine_grain(workdir, name, interval):
-    import dem
+    from demvof import dem
     case = dem.dem_box(
         workdir, name, (0.02, 0.02, 0.04), (5, 5, 10),
         "create_atoms 1 single 0.0101 0.0102 0.02 units box\n"

@@ -14,7 +14,7 @@ import subprocess
 import numpy as np
 import pytest
 
-import foam
+from demvof import foam
 
 
 def coupling_properties(path, body):

@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 
-import dem
-import foam
+from demvof import dem
+from demvof import foam
 
 
 @pytest.fixture(scope="module")

@@ -8,8 +8,8 @@ import os
 import numpy as np
 import pytest
 
-import demvofplot
-import foam
+from demvof import plot as demvofplot
+from demvof import foam
 
 pytestmark = pytest.mark.slow
 

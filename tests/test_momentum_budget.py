@@ -14,8 +14,8 @@ of the run, whichever rank holds them.
 import numpy as np
 import pytest
 
-import dem
-import foam
+from demvof import dem
+from demvof import foam
 
 L = (0.02, 0.02, 0.06)
 GRAINS = ("lattice sc 0.006\n"

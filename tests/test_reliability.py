@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import demvofplot
-import dem
-import foam
+from demvof import plot as demvofplot
+from demvof import dem
+from demvof import foam
 
 FIELDS = ("U", "p_rgh", "alpha.water", "phi", "voidFraction")
 RESTART = Path("uniform") / "DEM" / "liggghts.restart"
@@ -173,7 +173,8 @@ def test_reconstructed_restart_continues_in_serial(parallel, workdir):
     assert re.search(r"DEM: restarting LIGGGHTS from "
                      r"\S*reliability_reconstructed/%s/uniform/DEM"
                      % re.escape(first), log)
-    assert re.search(r"DEM coupling: 202 particles", log)
+    steps = dem.coupling(case, first)
+    assert len(steps) > 1 and (steps[:, dem.COUPLING["grains"]] == 202).all()
     tp, ep = demvofplot.elevation(parallel.path)
     ts, es = demvofplot.elevation(case.path)
     assert ts.size >= 8

@@ -20,7 +20,7 @@ import re
 import numpy as np
 import pytest
 
-import dem
+from demvof import dem
 
 L = (0.02, 0.02, 0.04)
 DEMDT = 1e-5

@@ -15,7 +15,7 @@ eps_p falls below 0.8: the Ergun branch), and with R = 2 d: 0.94, 0.96.
 import numpy as np
 import pytest
 
-import dem
+from demvof import dem
 
 D = 0.012
 RHO_P = 2220.0

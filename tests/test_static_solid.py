@@ -5,8 +5,8 @@ up a slope represented by porosity.
 import numpy as np
 import pytest
 
-import demvofplot
-import foam
+from demvof import plot as demvofplot
+from demvof import foam
 
 
 def header(cls, obj, location="system"):

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-import demvofplot
-import foam
+from demvof import plot as demvofplot
+from demvof import foam
 
 
 @pytest.fixture(scope="module")

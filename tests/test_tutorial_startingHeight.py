@@ -5,8 +5,8 @@ starting below, at and above the surface."""
 import numpy as np
 import pytest
 
-import demvofplot
-import foam
+from demvof import plot as demvofplot
+from demvof import foam
 
 STARTS = ["below", "at", "above"]
 

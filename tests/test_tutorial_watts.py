@@ -4,9 +4,9 @@ paper's validation case, a granular landslide on a 45 degree slope."""
 import numpy as np
 import pytest
 
-import demvofplot
-import dem
-import foam
+from demvof import plot as demvofplot
+from demvof import dem
+from demvof import foam
 
 DEPTH = 0.30
 

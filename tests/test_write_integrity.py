@@ -21,8 +21,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import dem
-import foam
+from demvof import dem
+from demvof import foam
 
 GRAINS = ("lattice sc 0.005\n"
           "region grains block 0.0025 0.0175 0.0025 0.0175 0.02 0.03 "

@@ -3,7 +3,7 @@
 
 from pathlib import Path
 
-import demvofplot  # tutorials/common, on PYTHONPATH from etc/bashrc
+from demvof import plot as demvofplot
 
 here = Path(__file__).resolve().parent
 

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-import demvofplot
-from demvofplot import plt
+from demvof import plot as demvofplot
+from demvof.plot import plt
 
 here = Path(__file__).resolve().parent
 STARTS = [("below", "b-"), ("at", "g--"), ("above", "r-.")]

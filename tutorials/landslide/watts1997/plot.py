@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-import demvofplot
-from demvofplot import plt
+from demvof import plot as demvofplot
+from demvof.plot import plt
 
 here = Path(__file__).resolve().parent
 GAUGES = ["x = 24.2 cm (above the pile)",

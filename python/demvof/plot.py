@@ -1,9 +1,7 @@
-"""Plotting helpers shared by the demVofFoam tutorials.
-
-Time series come from the function objects' files in postProcessing/
-(several start-time directories, after a restart, are joined in time
-order); snapshots of the free surface, the void fraction and the grains
-are rendered off-screen with pyvista.
+"""Figures of the demVofFoam tutorials: time series from the function
+objects' files (demvof.data), snapshots of the free surface, the void
+fraction and the grains rendered off-screen with pyvista.  The readers are
+re-exported, so that a tutorial's plot.py needs this module only.
 """
 
 import os
@@ -15,55 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_series(case, name, filename):
-    """Rows of postProcessing/<name>/<time>/<filename>, all start times,
-    in time order, later restarts overriding earlier rows."""
-    base = Path(case) / "postProcessing" / name
-    if not base.is_dir():
-        raise FileNotFoundError("no function-object output in %s" % base)
-    starts = sorted((d for d in base.iterdir() if d.is_dir()),
-                    key=lambda d: float(d.name))
-    rows = []
-    for start in starts:
-        f = start / filename
-        if not f.exists():
-            continue
-        t0 = float(start.name)
-        rows = [r for r in rows if r[0] < t0]
-        for line in f.read_text().splitlines():
-            line = line.strip()
-            if line and not line.startswith("#"):
-                rows.append([float(x) for x in
-                             line.replace("(", " ").replace(")", " ").split()])
-    if not rows:
-        raise ValueError("no data in %s/*/%s" % (base, filename))
-    return np.array(rows)
-
-
-def elevation(case, name="gauges"):
-    """(time, eta[:, gauge]) from a surfaceElevation function object."""
-    data = read_series(case, name, "surfaceElevation.dat")
-    return data[:, 0], data[:, 1:]
-
-
-def liquid_volume(case, name="liquidVolume"):
-    """(time, volume) from a volFieldValue weightedVolIntegrate."""
-    data = read_series(case, name, "volFieldValue.dat")
-    return data[:, 0], data[:, 1]
-
-
-def liquid_budget(case, name="liquidVolume", outflow="liquidOutflow"):
-    """(time, outflow times, drift) of the liquid budget: the volume plus
-    the time integral of the outflow through the radiation boundary,
-    relative to its start value, minus 1.  The integral uses the volume's
-    time steps: the outflow must be written at the same times."""
-    t, v = liquid_volume(case, name)
-    q = read_series(case, outflow, "surfaceFieldValue.dat")
-    dt = np.diff(np.concatenate([[0.0], t]))
-    budget = v + np.cumsum(q[:, 1] * dt)
-    V0 = v[0] + q[0, 1] * dt[0]
-    return t, q[:, 0], budget / V0 - 1
+from .data import (elevation, liquid_budget, liquid_volume,  # noqa: F401,E402
+                   read_series)
 
 
 def plot_elevation(case, labels, out, name="gauges", title=None,

@@ -1,5 +1,6 @@
-"""Helpers for the coupled (LIGGGHTS) tests: cases from the demBox template,
-particle VTK output, drag correlations."""
+"""Coupled (LIGGGHTS) cases: the demBox templates, slides cloned from a
+tutorial, the grains written as VTK (read with pyvista), the coupling's
+data files, and the correlations the tests compare with."""
 
 import math
 import re
@@ -8,7 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
-import foam
+from . import foam
+from .data import (COUPLING, coupled_time, coupling,  # noqa: F401
+                   coupling_balance, momentum, removals)
 
 RHO = 1000.0        # water density of the templates [kg/m^3]
 MU = 1e-3           # water dynamic viscosity [Pa s]
@@ -110,31 +113,16 @@ def write_first_restart(case):
 
 
 def read_particles(path):
-    """Legacy VTK written by demVofFoam: dict of arrays (points, id,
-    diameter, density, velocity, fluidForce)."""
-    lines = Path(path).read_text().splitlines()
-    out = {}
-    i = 0
-    n = 0
-    while i < len(lines):
-        words = lines[i].split()
-        if not words:
-            i += 1
-            continue
-        if words[0] == "POINTS":
-            n = int(words[1])
-            out["points"] = np.array([l.split() for l in lines[i+1:i+1+n]],
-                                     float).reshape(n, 3)
-            i += n + 1
-        elif words[0] == "SCALARS":
-            out[words[1]] = np.array(lines[i+2:i+2+n], float)
-            i += n + 2
-        elif words[0] == "VECTORS":
-            out[words[1]] = np.array([l.split() for l in lines[i+1:i+1+n]],
-                                     float).reshape(n, 3)
-            i += n + 1
-        else:
-            i += 1
+    """The grains of a VTK file written by demVofFoam (pyvista): dict of
+    arrays (points, id, diameter, radius, density, velocity, fluidForce),
+    in the order of the ids."""
+    import pyvista
+    grains = pyvista.read(str(path))
+    out = {"points": np.asarray(grains.points, float).reshape(-1, 3)}
+    for name in grains.point_data.keys():
+        out[name] = np.asarray(grains.point_data[name])
+    if "id" in out:
+        out["id"] = out["id"].astype(int)
     order = np.argsort(out["id"]) if "id" in out else slice(None)
     return {k: v[order] for k, v in out.items()}
 
@@ -146,56 +134,6 @@ def particle_series(case):
     for f in d.glob("particles_*.vtk"):
         files.append((float(f.name[len("particles_"):-4]), f))
     return [(t, read_particles(f)) for t, f in sorted(files)]
-
-
-# Columns of postProcessing/DEM/<time>/coupling.dat (vectors take three)
-COUPLING = dict(time=0, grains=1, outside=2, removed=3, minEpsP=4,
-                F=slice(5, 8), drag=slice(8, 11), dragFluid=slice(11, 14),
-                balance=14, DEM=15, mapping=16, forces=17, exchange=18,
-                fluid=19)
-
-
-def coupling(case, start="0"):
-    """The rows of postProcessing/DEM/<start>/coupling.dat, one per CFD
-    step: index them with COUPLING."""
-    return foam.read_dat(Path(case.path) / "postProcessing" / "DEM" / start
-                         / "coupling.dat")
-
-
-def coupled_time(case):
-    """The time of the last step written to coupling.dat (any start time)
-    while a run goes on; None before the first."""
-    last = None
-    for f in (Path(case.path) / "postProcessing" / "DEM").glob(
-            "*/coupling.dat"):
-        text = f.read_text()
-        lines = [l for l in text[:text.rfind("\n") + 1].splitlines()
-                 if l and not l.startswith("#")]
-        if lines:
-            t = float(lines[-1].split()[0])
-            last = t if last is None else max(last, t)
-    return last
-
-
-def removals(case, start="0"):
-    """[(DEM step, tags)] from postProcessing/DEM/<start>/
-    removedParticles.dat."""
-    path = (Path(case.path) / "postProcessing" / "DEM" / start
-            / "removedParticles.dat")
-    out = []
-    for line in path.read_text().splitlines():
-        if line.startswith("#"):
-            continue
-        f = line.split("\t")
-        tags = [int(t) for t in f[3].split()]
-        assert len(tags) == int(f[2])
-        out.append((int(f[1]), tags))
-    return out
-
-
-def coupling_balance(case, start="0"):
-    """Relative drag balance |particles + fluid|/|drag| of every step."""
-    return coupling(case, start)[:, COUPLING["balance"]]
 
 
 def cd_schiller_naumann(Re):

@@ -1,5 +1,5 @@
-"""Helpers for the demVofFoam test suite: run OpenFOAM cases, read fields,
-logs and postProcessing files.
+"""OpenFOAM cases for the demVofFoam tests, tutorials and benchmarks: copy,
+set up and run them, read their fields and data files.
 
 Everything here needs the project environment (``. etc/bashrc``); bin/test
 sets it up.  A missing OpenFOAM, demVofFoam or LIGGGHTS is a failure, never a
@@ -14,7 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-PROJECT = Path(__file__).resolve().parents[1]
+from .data import (alpha_bounds, liquid_volume, read_dat,  # noqa: F401
+                   read_internal_field, read_series)
+
+PROJECT = Path(__file__).resolve().parents[2]
 TUTORIALS = PROJECT / "tutorials"
 CASES = PROJECT / "tests" / "cases"
 
@@ -171,31 +174,6 @@ class Case:
 _number = r"[-+0-9.eEinfa]+"
 
 
-def read_internal_field(path):
-    """Values of internalField: uniform or nonuniform, scalar or vector."""
-    text = Path(path).read_text()
-    m = re.search(r"internalField\s+uniform\s+(\([^)]*\)|\S+?)\s*;", text)
-    if m:
-        v = m.group(1)
-        if v.startswith("("):
-            return np.array(v.strip("()").split(), float)
-        return np.array(float(v))
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(",
-                  text)
-    if not m:
-        raise ValueError("no internalField in %s" % path)
-    kind, n = m.group(1), int(m.group(2))
-    body = text[m.end():]
-    if kind == "scalar":
-        vals = np.array(body.split(")", 1)[0].split(), float)
-        if vals.size != n:
-            raise ValueError("%s: expected %d values" % (path, n))
-        return vals
-    rows = re.findall(r"\(([^()]*)\)", body[:body.index(")\n;")+1]
-                      if ")\n;" in body else body)[:n]
-    return np.array([r.split() for r in rows], float)
-
-
 def write_scalar_field(path, name, values, patches, location="0"):
     """Write a volScalarField; patches maps each patch to its type
     (zeroGradient, empty, ...)."""
@@ -210,12 +188,6 @@ def write_scalar_field(path, name, values, patches, location="0"):
         "internalField nonuniform List<scalar>\n%d\n(\n%s\n)\n;\n\n"
         "boundaryField\n{\n%s\n}\n" % (location, name, values.size, body,
                                        bcs))
-
-
-def log_values(text, pattern, group=1):
-    """All matches of a regex with a float group in a log, as an array."""
-    return np.array([float(m.group(group))
-                     for m in re.finditer(pattern, text)])
 
 
 # OpenFOAM's function objects for the liquid, every time step: its volume
@@ -250,31 +222,3 @@ functions
     }
 }
 """
-
-
-def liquid_volume(case, start="0"):
-    """(time, liquid volume) after every step, from the liquidVolume
-    function object (Case.add_liquid_output)."""
-    data = read_dat(Path(case.path) / "postProcessing" / "liquidVolume"
-                    / start / "volFieldValue.dat")
-    return data[:, 0], data[:, 1]
-
-
-def alpha_bounds(case, start="0"):
-    """(min, max) of alpha after every step, from the alphaBounds function
-    object (Case.add_liquid_output)."""
-    data = read_dat(Path(case.path) / "postProcessing" / "alphaBounds"
-                    / start / "fieldMinMax.dat")
-    return data[:, 1:3]
-
-
-def read_dat(path):
-    """A whitespace table with '#' comments (postProcessing files)."""
-    rows = []
-    for line in Path(path).read_text().splitlines():
-        line = line.strip()
-        if not line or line.startswith("#"):
-            continue
-        rows.append([float(x) for x in line.replace("(", " ")
-                     .replace(")", " ").split()])
-    return np.array(rows)

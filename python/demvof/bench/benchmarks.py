@@ -1,0 +1,285 @@
+"""The benchmarks: each runs its variants side by side (alternating), writes
+bench/results/<name>.json and .md and returns whether its limit holds."""
+
+import re
+import shutil
+import statistics
+import time
+from pathlib import Path
+
+from ..data import read_dat
+from .cases import (damBreak_case, mppic_case, run, scaling_case,
+                    slide_copy, watts_bench)
+from .measure import (SPLIT, alternate, coupled_steps, coupling_split,
+                      step_times)
+from .report import machine, write
+
+
+def bench_fluid(args):
+    work = Path(args.work) / "fluid"
+    work.mkdir(parents=True, exist_ok=True)
+    base = damBreak_case(work, args.refine, args.endTime)
+    ncells = int(re.search(r"nCells:\s*(\d+)",
+                           (base / "constant" / "polyMesh" / "owner")
+                           .read_text()).group(1))
+    solvers = ["interFoam", "demVofFoam"]
+    per_step = {s: [] for s in solvers}
+    steps = {}
+    for rep in range(args.repeats):
+        order = solvers if rep % 2 == 0 else solvers[::-1]
+        for solver in order:
+            case = work / solver
+            if case.exists():
+                shutil.rmtree(case)
+            shutil.copytree(base, case)
+            run([solver], case, solver)
+            n, cpu = step_times(case)
+            steps.setdefault(solver, n)
+            if n != steps[solver]:
+                raise RuntimeError("%s took %d steps, before %d"
+                                   % (solver, n, steps[solver]))
+            per_step[solver].append(cpu / n)
+            print("  %-11s run %d: %d steps, %.4f s/step"
+                  % (solver, rep + 1, n, cpu / n), flush=True)
+    med = {s: statistics.median(v) for s, v in per_step.items()}
+    ratio = med["demVofFoam"] / med["interFoam"]
+    ratios = [d / i for d, i in zip(per_step["demVofFoam"],
+                                    per_step["interFoam"])]
+    result = {
+        "benchmark": "fluid",
+        "description": "demVofFoam (no solids) vs interFoam per time step, "
+                       "damBreak refined %dx%d" % (args.refine, args.refine),
+        "cells": ncells, "endTime": args.endTime, "repeats": args.repeats,
+        "steps": steps, "seconds_per_step": per_step,
+        "median_seconds_per_step": med,
+        "ratio_of_medians": ratio,
+        "ratio_range": [min(ratios), max(ratios)],
+        "limit": 1.15, "machine": machine(),
+    }
+    md = ["# fluid: demVofFoam with no solids against interFoam", "",
+          "damBreak refined %dx%d (%d cells) to t = %g s, %d alternating "
+          "runs each; CPU seconds per time step (timeInfo's cpuTime, first "
+          "step to last)." % (args.refine, args.refine, ncells, args.endTime,
+                         args.repeats), "",
+          "| solver | steps | median s/step | runs |",
+          "| --- | --- | --- | --- |"]
+    for s in solvers:
+        md.append("| %s | %d | %.5f | %s |" % (
+            s, steps[s], med[s], ", ".join("%.5f" % v for v in per_step[s])))
+    md += ["", "**ratio demVofFoam / interFoam = %.3f** (paired runs %.3f to "
+           "%.3f; limit 1.15)" % (ratio, min(ratios), max(ratios)), "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "fluid")
+    print("ratio demVofFoam/interFoam = %.3f" % ratio)
+    return ratio <= 1.15
+
+
+def bench_coupling(args):
+    work, base, T = watts_bench(args, "coupling", "full")
+
+    def run_one(v, rep):
+        case = slide_copy(base, work, v, T, particles=(v == "coupled"))
+        run(["demVofFoam"], case, "demVofFoam")
+        n, cpu = step_times(case)
+        res = {"steps": n, "seconds_per_step": cpu / n}
+        if v == "coupled":
+            split = coupling_split(case)
+            res["split_seconds_per_step"] = {k: x / n for k, x in
+                                             split.items()}
+        print("  %-9s run %d: %d steps, %.4f s/step"
+              % (v, rep + 1, n, cpu / n), flush=True)
+        return res
+
+    runs = alternate(["coupled", "uncoupled"], args.repeats, run_one)
+    med = {v: statistics.median(r["seconds_per_step"] for r in runs[v])
+           for v in runs}
+    split = {k: statistics.median(r["split_seconds_per_step"][k]
+                                  for r in runs["coupled"]) for k in SPLIT}
+    total = sum(split.values())
+    share = {k: split[k] / total for k in SPLIT}
+    overhead = share["mapping"] + share["forces"] + share["exchange"]
+    result = {
+        "benchmark": "coupling",
+        "description": "Watts slide, full-stiffness grains (DEM step 5e-7 s),"
+                       " %g s from the settled pile: coupled vs no particles,"
+                       " per time step; split of a coupled step" % T,
+        "repeats": args.repeats, "runs": runs,
+        "median_seconds_per_step": med,
+        "ratio_coupled_uncoupled": med["coupled"] / med["uncoupled"],
+        "split_median_seconds_per_step": split, "split_share": share,
+        "coupling_share": overhead, "limit_coupling_share": 0.15,
+        "machine": machine(),
+    }
+    md = ["# coupling: the Watts slide coupled and uncoupled", "",
+          "Full-stiffness grains (table 1, DEM step 5e-7 s), %g s of the "
+          "slide from the settled pile, %d alternating runs each; CPU "
+          "seconds per time step (timeInfo's cpuTime, first step to last)."
+          % (T, args.repeats), "",
+          "| run | steps | median s/step |", "| --- | --- | --- |"]
+    for v in ("coupled", "uncoupled"):
+        md.append("| %s | %d | %.4f |" % (v, runs[v][0]["steps"], med[v]))
+    md += ["", "**coupled / uncoupled = %.2f** per step" %
+           result["ratio_coupled_uncoupled"], "",
+           "Split of a coupled step (medians, s/step, solver timers):", "",
+           "| part | s/step | share |", "| --- | --- | --- |"]
+    for k in SPLIT:
+        md.append("| %s | %.5f | %.1f %% |" % (k, split[k], 100 * share[k]))
+    md += ["", "**coupling's own work (mapping + forces + exchange) = %.1f %%"
+           " of a coupled step** (limit 15 %%)" % (100 * overhead), "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "coupling")
+    print("coupling share %.3f, coupled/uncoupled %.2f"
+          % (overhead, result["ratio_coupled_uncoupled"]))
+    return overhead <= 0.15
+
+
+def bench_scaling(args):
+    work = Path(args.work) / "scaling"
+    work.mkdir(parents=True, exist_ok=True)
+    cases = [("mesh x1", 8, 1), ("mesh x8", 16, 1), ("mesh x64", 32, 1),
+             ("grains x10", 8, 10), ("grains x100", 8, 100)]
+    rows = []
+    for label, n, layers in cases:
+        path = scaling_case(work, label.replace(" ", "_"), n, layers)
+        run(["demVofFoam"], path, "demVofFoam")
+        steps, cpu = step_times(path)
+        split = coupling_split(path)
+        cells = 4 * n**3
+        grains = int(coupled_steps(path)[0][1])
+        row = {"case": label, "cells": cells, "grains": grains,
+               "steps": steps, "seconds_per_step": cpu / steps,
+               "split_seconds_per_step": {k: v / steps
+                                          for k, v in split.items()}}
+        row["fluid_per_cell_step"] = split["fluid"] / steps / cells
+        row["coupling_per_grain_step"] = (
+            (split["mapping"] + split["forces"] + split["exchange"])
+            / steps / grains)
+        row["DEM_per_grain_DEM_step"] = split["DEM"] / steps / 10 / grains
+        rows.append(row)
+        print("  %-11s %7d cells %7d grains: %.4f s/step" % (
+            label, cells, grains, cpu / steps), flush=True)
+    result = {"benchmark": "scaling",
+              "description": "falling grains in a box of water; mesh x8, "
+                             "x64 at 1024 grains; grains x10, x100 on the "
+                             "smallest mesh",
+              "rows": rows, "machine": machine()}
+    md = ["# scaling: cost as the mesh and the grains grow", "",
+          "A box of water 0.1 x 0.1 x 0.4 m, grains of 2 mm falling from a "
+          "3 mm lattice, kernel void fraction, 20 CFD steps of 1 ms with 10 "
+          "DEM steps each. Costs from the solver's timers, serial.", "",
+          "| case | cells | grains | s/step | fluid us/cell-step | "
+          "coupling us/grain-step | DEM us/grain-DEM-step |",
+          "| --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        md.append("| %s | %d | %d | %.4f | %.3f | %.3f | %.3f |" % (
+            r["case"], r["cells"], r["grains"], r["seconds_per_step"],
+            1e6 * r["fluid_per_cell_step"],
+            1e6 * r["coupling_per_grain_step"],
+            1e6 * r["DEM_per_grain_DEM_step"]))
+    md += ["", "Linear growth shows as constant costs per cell-step and per "
+           "grain-step down the columns.", "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "scaling")
+    return True
+
+
+def bench_parallel(args):
+    work, base, T = watts_bench(args, "parallel", "short")
+    T *= 2
+
+    def run_one(v, rep):
+        # OpenFOAM refuses case paths with spaces
+        case = slide_copy(base, work, v.replace(" ", "_"), T)
+        t0 = time.time()
+        if v == "1 rank":
+            run(["demVofFoam"], case, "demVofFoam")
+        else:
+            run(["decomposePar"], case, "decomposePar")
+            t0 = time.time()
+            run(["mpirun", "--oversubscribe", "-np", "2", "demVofFoam",
+                 "-parallel"], case, "demVofFoam")
+        wall = time.time() - t0
+        n, cpu = step_times(case)
+        print("  %-7s run %d: %d steps, %.1f s wall, %.4f s/step (rank 0)"
+              % (v, rep + 1, n, wall, cpu / n), flush=True)
+        return {"steps": n, "wall": wall, "seconds_per_step": cpu / n}
+
+    runs = alternate(["1 rank", "2 ranks"], args.repeats, run_one)
+    med = {v: statistics.median(r["wall"] for r in runs[v]) for v in runs}
+    result = {"benchmark": "parallel",
+              "description": "Watts slide, soft grains, %g s: 2 MPI ranks "
+                             "vs 1, wall clock of the whole run" % T,
+              "repeats": args.repeats, "runs": runs, "median_wall": med,
+              "speedup": med["1 rank"] / med["2 ranks"],
+              "machine": machine()}
+    md = ["# parallel: two MPI ranks against one", "",
+          "The Watts slide with soft grains (the short variant), %g s from "
+          "the settled pile; wall-clock seconds of the whole run, %d "
+          "alternating runs each." % (T, args.repeats), "",
+          "| ranks | steps | median wall s | runs |", "| --- | --- | --- | --- |"]
+    for v in ("1 rank", "2 ranks"):
+        md.append("| %s | %d | %.1f | %s |" % (
+            v, runs[v][0]["steps"], med[v],
+            ", ".join("%.1f" % r["wall"] for r in runs[v])))
+    md += ["", "**speed-up on 2 ranks = %.2f**" % result["speedup"], "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "parallel")
+    return True
+
+
+def bench_mppic(args):
+    work, base, T = watts_bench(args, "mppic", "full")
+
+    def run_one(v, rep):
+        if v == "demVofFoam":
+            case = slide_copy(base, work, v, T)
+            run(["demVofFoam"], case, "demVofFoam")
+        else:
+            case, n = mppic_case(base, work, T)
+            run(["MPPICInterFoam"], case, "MPPICInterFoam")
+            carried = read_dat(case / "postProcessing" / "parcels" / "0"
+                                 / "kinematicCloud.dat")[-1][1]
+            if int(carried) != n:
+                raise RuntimeError("MPPICInterFoam carries %d parcels, not %d"
+                                   % (carried, n))
+        n, cpu = step_times(case)
+        print("  %-14s run %d: %d steps, %.1f s CPU"
+              % (v, rep + 1, n, cpu), flush=True)
+        return {"steps": n, "cpu": cpu}
+
+    runs = alternate(["demVofFoam", "MPPICInterFoam"], args.repeats,
+                     run_one)
+    med = {v: statistics.median(r["cpu"] for r in runs[v]) for v in runs}
+    result = {"benchmark": "mppic",
+              "description": "Watts slide, %g s from the settled pile: "
+                             "demVofFoam with LIGGGHTS (full-stiffness "
+                             "grains, DEM step 5e-7 s) vs MPPICInterFoam, "
+                             "one parcel per grain, CPU seconds to the same "
+                             "simulated time" % T,
+              "repeats": args.repeats, "runs": runs, "median_cpu": med,
+              "ratio_demVofFoam_MPPIC": med["demVofFoam"]
+              / med["MPPICInterFoam"],
+              "machine": machine()}
+    md = ["# mppic: demVofFoam + LIGGGHTS against MPPICInterFoam", "",
+          "The Watts slide, %g s from the settled pile, %d alternating runs "
+          "each; CPU seconds from the first time step to the last. "
+          "MPPICInterFoam carries one parcel per grain (202) with "
+          "Ergun / Wen-Yu drag and the implicit packing model in place of "
+          "contacts, on the Cartesian mesh with the fully solid cells "
+          "removed." % (T, args.repeats), "",
+          "| solver | steps | median CPU s | runs |",
+          "| --- | --- | --- | --- |"]
+    for v in ("demVofFoam", "MPPICInterFoam"):
+        md.append("| %s | %d | %.1f | %s |" % (
+            v, runs[v][0]["steps"], med[v],
+            ", ".join("%.1f" % r["cpu"] for r in runs[v])))
+    md += ["", "**demVofFoam / MPPICInterFoam = %.2f** (time to the same "
+           "simulated time)" % result["ratio_demVofFoam_MPPIC"], "",
+           "Machine: %(cpu)s, %(cores)s cores, %(memory)s; %(os)s; "
+           "OpenFOAM %(openfoam)s; %(date)s" % result["machine"], ""]
+    write(result, md, "mppic")
+    return True
