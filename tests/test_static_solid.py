@@ -67,7 +67,7 @@ def solidBox(request, workdir):
                    (0.5625, 0.5, 0.5), 0.3125)
     (case.path / "system" / "setSolidFractionDict").write_text(
         header("dictionary", "setSolidFractionDict")
-        + "minOpenFraction 0;\n\nregions\n(\n    solid %s\n);\n" % region)
+        + "staticMinimum 0;\n\nregions\n(\n    solid %s\n);\n" % region)
     case.run("setSolidFraction")
     return case, exact
 
@@ -75,7 +75,7 @@ def solidBox(request, workdir):
 def test_solid_volume_exact(solidBox):
     """sum(s_o V) equals the analytic solid volume to 1e-12 relative: each
     cell is clipped exactly, whatever the grading and shear of the mesh
-    (minOpenFraction 0: no cell is rounded to solid)."""
+    (staticMinimum 0: no cell is rounded to solid)."""
     case, exact = solidBox
     so = case.field("solidFraction", "0")
     V = case.cell_volumes()
@@ -164,6 +164,42 @@ def test_slope_liquid_fraction_bounded(slopeTank):
     assert bounds[:, 1].max() < 1 + 1e-6
 
 
+def threshold_case(workdir, name, entry):
+    """The unitBox with the half-space region and an open-fraction
+    threshold entry; (exit status, log, solidFraction, solidCells)."""
+    case = foam.Case.copy(foam.CASES / "unitBox", workdir / ("ssf_" + name))
+    case.run("blockMesh")
+    (case.path / "system" / "setSolidFractionDict").write_text(
+        header("dictionary", "setSolidFractionDict")
+        + "%s\n\nregions\n(\n    solid %s\n);\n"
+        % (entry, REGIONS["halfSpace"][0]))
+    proc = case.run("setSolidFraction", check=False)
+    if proc.returncode:
+        return proc.returncode, case.log("setSolidFraction"), None, None
+    cells = (case.path / "constant" / "polyMesh" / "sets" / "solidCells")
+    return (0, case.log("setSolidFraction"), case.field("solidFraction", "0"),
+            cells.read_text().split("(", 1)[1])
+
+
+def test_old_name_of_the_open_fraction_threshold(workdir):
+    """setSolidFractionDict's threshold has the name of the same threshold
+    in couplingProperties, staticMinimum; its old name, minOpenFraction,
+    is read as it (with a warning naming both): the same solid fraction
+    and cellSets to the bit, with cells made solid (0.3); both names
+    together are refused."""
+    status, _, so, cells = threshold_case(workdir, "thresholdNew",
+                                          "staticMinimum 0.3;")
+    assert status == 0 and np.any(so == 1) and np.any((so > 0) & (so < 1))
+    status, log, soOld, cellsOld = threshold_case(
+        workdir, "thresholdOld", "minOpenFraction 0.3;")
+    assert status == 0
+    assert "'minOpenFraction'" in log and "is now 'staticMinimum'" in log
+    assert np.array_equal(so, soOld) and cells == cellsOld
+    status, log, _, _ = threshold_case(
+        workdir, "thresholdBoth", "minOpenFraction 0.3; staticMinimum 0.3;")
+    assert status != 0 and "give 'staticMinimum' only" in log
+
+
 def surface_case(workdir, name, edit):
     case = foam.Case.copy(foam.CASES / "unitBox", workdir / ("ssf_" + name))
     case.run("blockMesh")
@@ -173,7 +209,7 @@ def surface_case(workdir, name, edit):
     edit(stl)
     (case.path / "system" / "setSolidFractionDict").write_text(
         header("dictionary", "setSolidFractionDict")
-        + "minOpenFraction 0;\n\nregions\n(\n    solid %s\n);\n"
+        + "staticMinimum 0;\n\nregions\n(\n    solid %s\n);\n"
         % REGIONS["surface"][0])
     proc = case.run("setSolidFraction", check=False)
     return proc.returncode, case.log("setSolidFraction"), case

@@ -52,10 +52,8 @@ Description
 #include "solidPhase.H"
 #include "reconstruct.H"
 #include "voidFractionLevels.H"
-#include "IFstream.H"
-#include "processMemory.H"
-#include "stopSignals.H"
 #include "demVofTime.H"
+#include "runControl.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -113,8 +111,8 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readTimeControls.H"
-
-        #include "readRunControls.H"
+        runControl.read(solids, adjustTimeStep);
+        #include "checkFunctionObjects.H"
 
         {
             #include "porousCourantNo.H"
@@ -124,7 +122,7 @@ int main(int argc, char *argv[])
         ++runTime;
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
-        demVofSetFpeMessage(runTime.timeName(), lastWrite);
+        runControl.beginStep();
 
         // --- Solids to the new time level: particles, void fraction
         solids.advance();
@@ -168,14 +166,14 @@ int main(int argc, char *argv[])
             solids.afterFluidSolve(fluid);
         }
 
-        #include "checkDivergence.H"
-        #include "liquidReport.H"
-        #include "writeOrStop.H"
+        runControl.checkDivergence(U);
+        runControl.liquidReport(alpha1, solids);
+        runControl.writeOrStop(solids);
 
         runTime.printExecutionTime(Info);
     }
 
-    #include "reportMemory.H"
+    runControl.reportMemory();
 
     Info<< "End\n" << endl;
 

@@ -24,7 +24,7 @@ Description
     solids.
 
     Writes <startTime>/solidFraction, and the cellSets fluidCells (open
-    fraction at least minOpenFraction) and solidCells (the rest).  Remove
+    fraction at least staticMinimum) and solidCells (the rest).  Remove
     the solid cells from the mesh with
 
         subsetMesh -overwrite fluidCells -patch <wallPatch>
@@ -43,7 +43,10 @@ Usage
 
     system/setSolidFractionDict:
     \verbatim
-    minOpenFraction 0.01;       // default 0.01
+    staticMinimum   0.01;       // least open fraction of a cell kept,
+                                // default 0.01 (couplingProperties'
+                                // voidFraction.staticMinimum must not be
+                                // larger)
 
     regions
     (
@@ -77,6 +80,29 @@ Usage
 #include "zeroGradientFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+// A keyword's old name read as its new one, with a warning; both is an error
+void renamed(dictionary& dict, const word& oldName, const word& newName)
+{
+    if (!dict.found(oldName))
+    {
+        return;
+    }
+    if (dict.found(newName))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Both '" << oldName << "' and '" << newName << "' in "
+            << dict.name() << ": '" << oldName << "' is the old name of '"
+            << newName << "'; give '" << newName << "' only"
+            << exit(FatalIOError);
+    }
+    IOWarningInFunction(dict)
+        << "Keyword '" << oldName << "' in " << dict.name() << " is now '"
+        << newName << "' (the name of the same threshold in"
+        << " couplingProperties); read as " << newName << endl;
+    dict.add(newName, dict.get<scalar>(oldName));
+}
+
 
 // The static solid fraction of every cell: the regions' fractions added up
 // (each must put solid into the mesh), capped to [0, 1]
@@ -209,10 +235,15 @@ int main(int argc, char *argv[])
     Info<< "Reading " << dictIO.objectPath() << nl << endl;
     IOdictionary dict(dictIO);
 
-    demVof::checkKeywords(dict, wordList({"regions", "minOpenFraction"}));
+    demVof::checkKeywords
+    (
+        dict,
+        wordList({"regions", "staticMinimum", "minOpenFraction"})
+    );
+    renamed(dict, "minOpenFraction", "staticMinimum");
 
     const scalar minOpen =
-        demVof::readBounded(dict, "minOpenFraction", 0.01, 0, 1, true, false);
+        demVof::readBounded(dict, "staticMinimum", 0.01, 0, 1, true, false);
 
     writeSolid(mesh, solidFractions(mesh, dict), minOpen);
 
