@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 from demvof import dem
-from demvof import foam
 
 # Frozen lattice bed: 2 mm spacing, grains of 2.03 mm (just overlapping), so
 # every 1 cm cell holds 5 x 5 x 5 whole grains: eps = 1 - 125 V_p/V_cell

@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 
 from demvof import dem
-from demvof import foam
 
 D = 5e-4
 L = (0.01, 0.01, 0.03)

@@ -8,7 +8,6 @@
 """
 
 import os
-import re
 import subprocess
 
 import numpy as np

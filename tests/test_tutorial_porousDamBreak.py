@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from demvof import plot as demvofplot
-from demvof import foam
 
 
 @pytest.fixture(scope="module")

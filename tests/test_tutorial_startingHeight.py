@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 from demvof import plot as demvofplot
-from demvof import foam
 
 STARTS = ["below", "at", "above"]
 

@@ -6,7 +6,6 @@ import pytest
 
 from demvof import plot as demvofplot
 from demvof import dem
-from demvof import foam
 
 DEPTH = 0.30
 

@@ -12,7 +12,6 @@ directory changed.
 """
 
 import hashlib
-import os
 import re
 import shutil
 import subprocess

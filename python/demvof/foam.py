@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .data import (alpha_bounds, liquid_volume, read_dat,  # noqa: F401
-                   read_internal_field, read_series)
+                   read_internal_field)
 
 PROJECT = Path(__file__).resolve().parents[2]
 TUTORIALS = PROJECT / "tutorials"

@@ -420,12 +420,17 @@ void Foam::demVof::particleCouplings::DEM::fluidAtParticles
     // The fluid at the particles: weighted averages over their cells
     Uf_ = map_->average(fluid.U.primitiveField());
 
-    vectorField cellProps(mesh_.nCells());
-    forAll(cellProps, c)
-    {
-        cellProps[c] = vector(epsP[c], fluid.rho[c], fluid.mu[c]);
-    }
-    const vectorField props(map_->average(cellProps));
+    // eps_p, rho and mu together, in one sum over the ranks
+    const vectorField props
+    (
+        map_->averageOf<vector>
+        (
+            [&](const label c)
+            {
+                return vector(epsP[c], fluid.rho[c], fluid.mu[c]);
+            }
+        )
+    );
 
     epsP_.setSize(tag_.size());
     rhoF_.setSize(tag_.size());

@@ -126,7 +126,7 @@ void Foam::demVof::cellLocator::fillBins()
 Foam::demVof::cellLocator::cellLocator(const polyMesh& mesh)
 :
     mesh_(mesh),
-    cellBb_(mesh.nCells()),
+    cellBb_(demVof::cellBoxes(mesh)),
     isBox_(mesh.nCells(), false),
     bb_(),
     nBins_(1, 1, 1),
@@ -137,7 +137,6 @@ Foam::demVof::cellLocator::cellLocator(const polyMesh& mesh)
 {
     const scalarField& V = mesh.cellVolumes();
 
-    cellBb_ = demVof::cellBoxes(mesh);
     forAll(cellBb_, celli)
     {
         const vector span = cellBb_[celli].span();

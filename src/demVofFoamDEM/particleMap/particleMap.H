@@ -205,10 +205,21 @@ public:
             return found_;
         }
 
+        //- The weighted average of value(celli) over each particle's cells
+        //  (only the particles' cells are visited)
+        template<class Type, class CellValue>
+        tmp<Field<Type>> averageOf(const CellValue& value) const;
+
         //- The weighted average of a cell field over each particle's
         //  cells
         template<class Type>
-        tmp<Field<Type>> average(const UList<Type>& cellValues) const;
+        tmp<Field<Type>> average(const UList<Type>& cellValues) const
+        {
+            return averageOf<Type>
+            (
+                [&cellValues](const label celli) { return cellValues[celli]; }
+            );
+        }
 
         //- Per-particle amounts spread over their cells, per unit cell
         //  volume

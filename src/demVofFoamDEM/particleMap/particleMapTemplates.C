@@ -50,10 +50,10 @@ void Foam::demVof::particleMap::distribute(List<Type>& local) const
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-template<class Type>
-Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::average
+template<class Type, class CellValue>
+Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::averageOf
 (
-    const UList<Type>& cellValues
+    const CellValue& value
 ) const
 {
     tmp<Field<Type>> tavg(new Field<Type>(nRemote_, Zero));
@@ -64,7 +64,7 @@ Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::average
         const scalarList& w = rWeights_[j];
         forAll(cells, k)
         {
-            avg[j] += w[k]*cellValues[cells[k]];
+            avg[j] += w[k]*value(cells[k]);
         }
     }
     reverseSum(avg);

@@ -12,7 +12,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "halfSpace.H"
-#include "checkKeywords.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
