@@ -47,8 +47,8 @@ def test_min_faces_stable_for_start_above_water(runs):
     height of the pile's top above the bottom (0.175 m), 0.348 J.  (The
     peak cell speed is no measure of stability: single cells by the surface
     flash to 2-3 m/s for a step.)"""
-    text = (runs["above"] / "log.demVofFoam").read_text()
-    assert "End" in text.splitlines()[-2:] or text.rstrip().endswith("End")
+    lines = (runs["above"] / "log.demVofFoam").read_text().splitlines()
+    assert "End" in lines[-4:], lines[-4:]      # then "Finalising parallel run"
     bounds = demvofplot.read_series(runs["above"], "alphaBounds",
                                     "fieldMinMax.dat")[:, 1:3]
     assert bounds[:, 0].min() > -1e-3 and bounds[:, 1].max() < 1 + 1e-3
