@@ -9,6 +9,8 @@ fluidisation velocity.
   Yu's correlation (at 0.40 Ergun itself would put U_mf 12 % higher).
 - Once fluidised, the bed's pressure drop equals its buoyant weight per
   unit area within 3 %.
+
+It runs on two ranks side by side across the periodic direction x.
 """
 
 import numpy as np
@@ -44,11 +46,16 @@ def fluidBed(workdir):
         VOIDFRACTION="kernel")
     # The DEM floor is the distributor, above the inlet
     text = (case.path / "DEM" / "in.liggghts").read_text()
-    (case.path / "DEM" / "in.liggghts").write_text(
-        text.replace("primitive type 1 zplane 0.0",
-                     "primitive type 1 zplane %g" % DISTRIBUTOR))
+    text = text.replace("primitive type 1 zplane 0.0",
+                        "primitive type 1 zplane %g" % DISTRIBUTOR)
+    # Two ranks side by side, across the periodic direction x (the bed
+    # fills the lower half: split along z, one rank would hold it all)
+    text = text.replace("create_box", "processors 2 1 1\ncreate_box")
+    (case.path / "DEM" / "in.liggghts").write_text(text)
     case.run("blockMesh")
-    case.run("demVofFoam")
+    case.decompose_dict(2, "x")
+    case.run("decomposePar")
+    case.run("demVofFoam", np=2)
     return case
 
 

@@ -6,7 +6,8 @@ whole column and released; their mean velocity is taken in the middle of
 the column, once the initial acceleration is over (about 0.1 s) and before
 the clear-water front from the top or the sediment from the bottom reach
 the middle.  The closed column makes the net volume flux zero, the frame
-in which Richardson and Zaki measured.
+in which Richardson and Zaki measured.  It runs on two ranks, the column
+split along z by OpenFOAM and by LIGGGHTS alike (the grains fill it).
 """
 
 import numpy as np
@@ -55,7 +56,9 @@ def suspension(workdir):
     (case.path / "DEM" / "in.liggghts").write_text(
         text.replace("\nrun 0\n", "\nrun 1\nunfix ins\nrun 0\n"))
     case.run("blockMesh")
-    case.run("demVofFoam")
+    case.decompose_dict(2, "z")
+    case.run("decomposePar")
+    case.run("demVofFoam", np=2)
     return case
 
 
