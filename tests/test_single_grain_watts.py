@@ -40,7 +40,13 @@ def grain(request, workdir):
     props.write_text(text.replace("type        kernel;",
                                   "type        kernel;\n    radiusRatio 6;"))
     case.run("blockMesh")
-    case.run("demVofFoam")
+    if dx < 0.015:
+        # the fine grid on two ranks; the grain crosses z = 0.5 at 0.6 s
+        case.decompose_dict(2, "z")
+        case.run("decomposePar")
+        case.run("demVofFoam", np=2)
+    else:
+        case.run("demVofFoam")
     series = dem.particle_series(case)
     t = np.array([s for s, _ in series])
     z = np.array([p["points"][0, 2] for _, p in series])
