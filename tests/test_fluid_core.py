@@ -107,6 +107,11 @@ def tiltedTank(workdir):
     case.foam_dict("system/controlDict", "endTime", 0.1)
     case.foam_dict("system/controlDict", "writeInterval", 0.1)
     case.foam_dict("system/controlDict", "adjustTimeStep", "no")
+    # At rest the pressure residual is round-off, normalised by a field
+    # balanced to round-off: O(1), and GAMG ran to its 1000 iterations in
+    # every solve (50 s) without changing the answer
+    for solver in ("p_rgh", "p_rghFinal"):
+        case.foam_dict("system/fvSolution", "solvers.%s.maxIter" % solver, 20)
     case.run("demVofFoam")
     return case
 
