@@ -5,9 +5,10 @@ The grains (0.5 mm glass, Re_t = 37) are inserted without overlap in the
 whole column and released; their mean velocity is taken in the middle of
 the column, once the initial acceleration is over (about 0.1 s) and before
 the clear-water front from the top or the sediment from the bottom reach
-the middle.  The closed column makes the net volume flux zero, the frame
-in which Richardson and Zaki measured.  It runs on two ranks, the column
-split along z by OpenFOAM and by LIGGGHTS alike (the grains fill it).
+the middle; the run ends with that window (0.25 s).  The closed column
+makes the net volume flux zero, the frame in which Richardson and Zaki
+measured.  It runs on two ranks, the column split along z by OpenFOAM and
+by LIGGGHTS alike (the grains fill it).
 """
 
 import numpy as np
@@ -46,7 +47,7 @@ def suspension(workdir):
         % (L[0], L[1], r, L[2] - r, RHO_P, r, PHI))
     case = dem.dem_box(
         workdir, "hindered", L, (5, 5, 30), particles, template="fluidBed",
-        INLET="fixedValue; value uniform (0 0 0)", ENDTIME=0.3,
+        INLET="fixedValue; value uniform (0 0 0)", ENDTIME=0.25,
         MAXDELTAT=5e-4, WRITEINTERVAL=0.025, YOUNG=5e6, DEMDT=5e-6,
         SKIN=1e-4, FRICTION=0.3, VOIDFRACTION="kernel",
         INTEGRATOR="fix integr all nve/sphere",
