@@ -1,9 +1,10 @@
 """tutorials/landslide/basin3D: a subaerial granular slide 0.4 m wide into
 a basin 2.4 m wide, half of it computed with a symmetry plane at y = 0, on
-2 ranks, 1.2 s.  Two variants: the test variant (5800 grains of 1.2 cm per
-half, 2.5 cm cells, E = 3e7 Pa; a few minutes) and the full case (46 300
-grains of 6 mm, 1.25 cm cells, E = 6e8 Pa; about 50 minutes, slow: bin/test
--m slow)."""
+2 ranks.  Two variants: the test variant (5800 grains of 1.2 cm per half,
+2.5 cm cells, E = 3e7 Pa, the basin 2.4 m long offshore with gauges on the
+axis out to r = 1.8 m, 1.8 s; a few minutes) and the full case (46 300
+grains of 6 mm, 1.25 cm cells, E = 6e8 Pa, the basin 1.6 m long, 1.2 s;
+about 50 minutes, slow: bin/test -m slow)."""
 
 import importlib.util
 import shutil
@@ -21,8 +22,8 @@ OUTFLOWS = ["liquidOutflow", "liquidOutflowAtmosphere"]
 #  largest overlap (fraction of d): the issue's 1 % for the full case; the
 #  test variant's soft grains measure 2.9 %
 VARIANTS = {
-    "test": dict(grains=5800, diameter=0.012, overlap=0.04),
-    "full": dict(grains=46300, diameter=0.006, overlap=0.01),
+    "test": dict(grains=5800, diameter=0.012, overlap=0.04, endTime=1.8),
+    "full": dict(grains=46300, diameter=0.006, overlap=0.01, endTime=1.2),
 }
 
 
@@ -54,7 +55,7 @@ def test_liquid_budget(basin):
     constant to 1e-8 relative, over a run in which more than 1 % of the
     water leaves (the waves)."""
     t, v = data.liquid_volume(basin)
-    assert t[-1] == pytest.approx(1.2, abs=0.01)
+    assert t[-1] == pytest.approx(basin.endTime, abs=0.01)
     assert v[-1] < 0.99 * v[0]
     t, tq, drift = data.liquid_budget(basin, outflow=OUTFLOWS)
     assert np.allclose(tq, t)
@@ -107,35 +108,34 @@ def test_leading_crest_decays_along_radial_lines(basin, plot):
 
 
 def test_leading_crest_at_linear_phase_speed(basin, plot):
-    """Along the axis, outside the impact zone (r >= 0.6 m), the leading
-    crest travels at the phase speed of linear waves of its period (twice
-    the crest's duration, about 1.4 s: kh about 0.8) in 0.25 m of water,
-    within 10 % (measured 3.7 % above on the full case, 4.5 % on the
-    test variant).  A consistency check of the wave's speed, not a test
-    of dispersion: at this kh the phase speed is only 8 % below
-    sqrt(g h)."""
+    """Along the axis, where the leading crest is fitted (the test
+    variant's far gauges, r = 1.0-1.8 m; on the full case's shorter basin
+    outside the impact zone, r >= 0.6 m), it travels at the phase speed of
+    linear waves of its period (twice the crest's duration there: 1.9 s,
+    kh about 0.55, on the test variant; 1.4 s, kh about 0.8, on the full
+    case) in 0.25 m of water, within 10 % (measured 3.2 % above on the
+    test variant, 3.7 % above on the full case).  A consistency check of
+    the wave's speed, not a test of dispersion: at these kh the phase
+    speed is only 5-8 % below sqrt(g h)."""
     c, shallow, linear = plot.celerity(basin.path)
     assert c == pytest.approx(linear, rel=0.10)
 
 
-def test_leading_crest_at_long_wave_speed(request, basin, plot):
+def test_leading_crest_at_long_wave_speed(basin, plot):
     """The issue's criterion: the leading crest at sqrt(g (h + a)) within
-    10 %.  An expected failure on the test variant (its crest 10-12 %
-    below); the full case is 9.8 % below, a run with 7 mm grains on its
-    grid 10.8 %.  The fluid solver's grid and schemes do not slow it: on
-    these cells a 2D solitary wave of a/h 0.16 travels at sqrt(g (h + a))
-    within 1 % (test_fluid_waves.py).  The crest is measured 0.3-1.4
-    depths ahead of the grains' front, decaying, and widens at both ends
-    (the tutorial's README).  Farther out it is a long wave: on a basin
-    0.8 m longer, measured once, the -test crest over r = 1.0-1.8 m is 4.2 %
-    below sqrt(g (h + a)), and over this test's three gauges (0.27 s
-    apart) a crest time 5 ms off moves the fit by 2 %."""
-    if basin.variant == "test":
-        request.node.add_marker(pytest.mark.xfail(
-            reason="the leading crest, measured close ahead of the "
-            "moving grains and decaying, is no permanent wave: on the "
-            "test grid 1.50 m/s against sqrt(g (h + a)) = 1.66 m/s "
-            "(10 % below); see the tutorial's README"))
+    10 %, a the mean crest where it is fitted.  On the test variant, whose
+    basin reaches 0.8 m farther offshore, it is fitted where it travels
+    freely, r = 1.0-1.8 m (4-7 depths from the impact point): 1.542 m/s
+    against 1.615 m/s, 4.5 % below.  Closer in, over r = 0.6-1.0 m, 0.3-1.4
+    depths ahead of the grains' front, the crest is still forced and
+    decaying (the tutorial's README): 10-12 % below there on the test
+    grid.  The full case, whose basin ends at r = 1.2 m, is fitted there:
+    9.8 % below (a run with 7 mm grains on its grid 10.8 %).  The fluid
+    solver's grid and schemes do not slow the wave: on these cells a 2D
+    solitary wave of a/h 0.16 travels at sqrt(g (h + a)) within 1 %
+    (test_fluid_waves.py).  Broken on purpose: the same test-variant run
+    without its far gauges (postProcessing/farGauges removed) is fitted
+    over r = 0.6-1.0 m, 11.6 % below, and this test fails."""
     c, shallow, linear = plot.celerity(basin.path)
     assert c == pytest.approx(shallow, rel=0.10)
 

@@ -238,9 +238,9 @@ def bench_parallel(args):
 def bench_basin3D(args):
     return basin3D_ranks(
         args, "basin3D", "short",
-        "3D basin slide (test variant: 5800 grains, 4.6e4 cells)",
+        "3D basin slide (test variant: 5800 grains, 7.1e4 cells)",
         "The 3D basin's slide (the test variant: 5800 grains of 1.2 cm in "
-        "half a basin of 46 000 cells of 2.5 cm)")
+        "half a basin 2.4 m long of 70 600 cells of 2.5 cm)")
 
 
 def bench_basin3DFull(args):

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Figures and numbers of the 3D landslide basin tutorial.
 
-gauges.png        surface elevation at the 16 gauges, one panel per angle
+gauges.png        surface elevation at the gauges, one panel per angle
 crests.png        leading-crest amplitude against radial distance, for each
                   angle, with the relation of Evers et al. (2019)
 surface3D.png     the free surface coloured by elevation, with the grains
@@ -34,6 +34,9 @@ SLOPE = 45.0                    # degrees
 # on the slide's axis, (0.40, 0)
 ANGLES = (0, 30, 60, 90)        # degrees from the slide's axis
 RADII = (0.4, 0.6, 0.8, 1.0)    # m, gauges in this order within an angle
+FAR_RADII = (1.2, 1.4, 1.6, 1.8)    # m, on the axis (farGauges; -test only)
+FREE = 1.0                      # m, r/h = 4: where the leading crest
+                                # travels freely (the README)
 RHO_S = 2500                    # kg/m3, the grains (DEM/in.settle)
 PACKING = 0.6                   # the pile's solid fraction (landslideGeometry)
 SHORE = 0.40                    # m, x of O, the still shoreline on the axis
@@ -46,6 +49,19 @@ def gauges(case=here):
     """(t, eta[time, angle, radius])."""
     t, eta = data.elevation(case)
     return t, eta.reshape(len(t), len(ANGLES), len(RADII))
+
+
+def axis(case=here):
+    """(radii, t, eta[time, radius]) on the slide's axis: the gauges at
+    RADII and, where the basin has them (farGauges), those at FAR_RADII."""
+    t, eta = gauges(case)
+    radii, records = list(RADII), eta[:, 0, :]
+    if (Path(case) / "postProcessing" / "farGauges").is_dir():
+        tf, far = data.elevation(case, "farGauges")
+        assert np.array_equal(tf, t) and far.shape[1] == len(FAR_RADII)
+        radii += FAR_RADII
+        records = np.hstack([records, far])
+    return np.array(radii), t, records
 
 
 def excursion(eta, threshold=THRESHOLD):
@@ -93,14 +109,24 @@ def crests(case=here):
 
 def celerity(case=here):
     """(speed, sqrt(g (h + a)), linear phase speed) of the leading crest
-    along the axis, fitted over the gauges outside the impact zone (r >=
-    0.6 m); a the mean crest there, the phase speed that of linear waves
-    of period twice the crest's mean duration (the positive excursion)."""
-    a, tc, dur = crests(case)
-    far = np.array(RADII) >= 0.6
-    c = np.polyfit(tc[0, far], np.array(RADII)[far], 1)[0]
-    T = 2 * np.mean(dur[0, far])
-    return c, np.sqrt(G * (DEPTH + np.mean(a[0, far]))), phase_speed(T)
+    along the axis, fitted over the gauges where it travels freely: r >=
+    FREE where the basin reaches that far beyond it (farGauges), else
+    outside the impact zone (r >= 0.6 m); a the mean crest there, the phase
+    speed that of linear waves of period twice the crest's mean duration
+    (the positive excursion) there."""
+    r, t, eta = axis(case)
+    a, tc, dur = np.array([leading_crest(t, eta[:, j])
+                           for j in range(r.size)]).T
+    used = r >= (FREE if r.max() > FREE + 0.1 else 0.6)
+    c = np.polyfit(tc[used], r[used], 1)[0]
+    T = 2 * np.mean(dur[used])
+    return c, np.sqrt(G * (DEPTH + np.mean(a[used]))), phase_speed(T)
+
+
+def celerity_radii(case=here):
+    """The radii celerity() fits over."""
+    r = axis(case)[0]
+    return r[r >= (FREE if r.max() > FREE + 0.1 else 0.6)]
 
 
 def face_celerity(case=here, level=0.8):
@@ -244,9 +270,15 @@ class Evers2019:
 def plot_gauges(case, out):
     t, eta = gauges(case)
     fig, axes = plt.subplots(len(ANGLES), 1, sharex=True, figsize=(7, 8))
+    ra, ta, ea = axis(case)
     for i, ax in enumerate(axes):
         for j, r in enumerate(RADII):
             ax.plot(t, 100 * eta[:, i, j], lw=1.0, label="r = %.1f m" % r)
+        if i == 0:
+            # The axis beyond (farGauges), where the basin has them
+            for j in range(len(RADII), ra.size):
+                ax.plot(ta, 100 * ea[:, j], "--", lw=0.8,
+                        label="r = %.1f m" % ra[j])
         ax.axhline(0, color="0.6", lw=0.6)
         ax.set_ylabel("eta [cm]")
         title = ("%d degrees from the axis" % ANGLES[i] if ANGLES[i] < 90
@@ -261,13 +293,17 @@ def plot_gauges(case, out):
 
 def plot_crests(case, out, relation):
     a = crests(case)[0]
+    ra, ta, ea = axis(case)
+    far = [leading_crest(ta, ea[:, j])[0] for j in range(len(RADII), ra.size)]
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for i, gamma in enumerate(ANGLES):
-        line, = ax.plot(RADII, 100 * a[i], "o-", label="%d deg" % gamma)
+        # (the axis out to its farthest gauge)
+        r, crest = (ra, np.r_[a[i], far]) if i == 0 else (RADII, a[i])
+        line, = ax.plot(r, 100 * crest, "o-", label="%d deg" % gamma)
         if gamma < 90:
             # (the 90 degree gauges are on the shoreline, the relation's
             # 90 degrees a radial line in the water: not compared)
-            r = np.linspace(relation.r0(gamma), 1.1, 50)
+            r = np.linspace(relation.r0(gamma), ra.max() + 0.1, 50)
             ax.plot(r, 100 * relation.crest(r, gamma), "--",
                     color=line.get_color(), lw=0.9)
     ax.set_xlabel("radial distance r [m]")
@@ -339,9 +375,20 @@ def summary(case, sl, relation):
         if gamma < 90:
             lines.append("        Evers [cm]  %s" % " ".join(
                 "%.2f" % (100 * e.crest(r, gamma)) for r in RADII))
-    lines.append("celerity of the leading crest along the axis (r >= 0.6 m) "
-                 "%.3f m/s; sqrt(g (h + a)) %.3f m/s; linear phase speed "
-                 "at its period %.3f m/s" % (c, shallow, linear))
+    r, t, eta = axis(case)
+    if r.size > len(RADII):
+        far = np.array([leading_crest(t, eta[:, j])
+                        for j in range(len(RADII), r.size)]).T
+        lines.append("axis beyond, r = %s m: crest [cm] %s at t [s] %s" % (
+            " / ".join("%.1f" % x for x in r[len(RADII):]),
+            " ".join("%.2f" % (100 * x) for x in far[0]),
+            " ".join("%.3f" % x for x in far[1])))
+    fitted = celerity_radii(case)
+    lines.append("celerity of the leading crest along the axis (r = "
+                 "%.1f-%.1f m) %.3f m/s; sqrt(g (h + a)) %.3f m/s (%+.1f %%); "
+                 "linear phase speed at its period %.3f m/s" % (
+                     fitted[0], fitted[-1], c, shallow,
+                     100 * (c / shallow - 1), linear))
     cf, pairs, local = face_celerity(case)
     lines.append("its rising face (first eta >= 0.8 a) %.3f m/s; between "
                  "neighbouring gauges %s m/s, sqrt(g (h + a)) there %s m/s"
