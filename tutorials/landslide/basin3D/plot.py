@@ -107,26 +107,33 @@ def crests(case=here):
     return out
 
 
-def celerity(case=here):
-    """(speed, sqrt(g (h + a)), linear phase speed) of the leading crest
-    along the axis, fitted over the gauges where it travels freely: r >=
-    FREE where the basin reaches that far beyond it (farGauges), else
-    outside the impact zone (r >= 0.6 m); a the mean crest there, the phase
-    speed that of linear waves of period twice the crest's mean duration
-    (the positive excursion) there."""
+def axis_crests(case=here):
+    """(radii, amplitude, time, duration) of the leading crests on the
+    axis (axis())."""
     r, t, eta = axis(case)
     a, tc, dur = np.array([leading_crest(t, eta[:, j])
                            for j in range(r.size)]).T
-    used = r >= (FREE if r.max() > FREE + 0.1 else 0.6)
+    return r, a, tc, dur
+
+
+def fitted(r):
+    """The axis radii r the celerity is fitted over: r >= FREE where the
+    basin reaches that far beyond it (farGauges), else outside the impact
+    zone (r >= 0.6 m)."""
+    return r >= (FREE if r.max() > FREE + 0.1 else 0.6)
+
+
+def celerity(case=here):
+    """(speed, sqrt(g (h + a)), linear phase speed) of the leading crest
+    along the axis, fitted over the gauges where it travels freely
+    (fitted()); a the mean crest there, the phase speed that of linear
+    waves of period twice the crest's mean duration (the positive
+    excursion) there."""
+    r, a, tc, dur = axis_crests(case)
+    used = fitted(r)
     c = np.polyfit(tc[used], r[used], 1)[0]
     T = 2 * np.mean(dur[used])
     return c, np.sqrt(G * (DEPTH + np.mean(a[used]))), phase_speed(T)
-
-
-def celerity_radii(case=here):
-    """The radii celerity() fits over."""
-    r = axis(case)[0]
-    return r[r >= (FREE if r.max() > FREE + 0.1 else 0.6)]
 
 
 def face_celerity(case=here, level=0.8):
@@ -293,12 +300,11 @@ def plot_gauges(case, out):
 
 def plot_crests(case, out, relation):
     a = crests(case)[0]
-    ra, ta, ea = axis(case)
-    far = [leading_crest(ta, ea[:, j])[0] for j in range(len(RADII), ra.size)]
+    ra, axisCrests = axis_crests(case)[:2]
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for i, gamma in enumerate(ANGLES):
         # (the axis out to its farthest gauge)
-        r, crest = (ra, np.r_[a[i], far]) if i == 0 else (RADII, a[i])
+        r, crest = (ra, axisCrests) if i == 0 else (RADII, a[i])
         line, = ax.plot(r, 100 * crest, "o-", label="%d deg" % gamma)
         if gamma < 90:
             # (the 90 degree gauges are on the shoreline, the relation's
@@ -375,19 +381,18 @@ def summary(case, sl, relation):
         if gamma < 90:
             lines.append("        Evers [cm]  %s" % " ".join(
                 "%.2f" % (100 * e.crest(r, gamma)) for r in RADII))
-    r, t, eta = axis(case)
+    r, ax, tx = axis_crests(case)[:3]
+    beyond = slice(len(RADII), None)
     if r.size > len(RADII):
-        far = np.array([leading_crest(t, eta[:, j])
-                        for j in range(len(RADII), r.size)]).T
         lines.append("axis beyond, r = %s m: crest [cm] %s at t [s] %s" % (
-            " / ".join("%.1f" % x for x in r[len(RADII):]),
-            " ".join("%.2f" % (100 * x) for x in far[0]),
-            " ".join("%.3f" % x for x in far[1])))
-    fitted = celerity_radii(case)
+            " / ".join("%.1f" % x for x in r[beyond]),
+            " ".join("%.2f" % (100 * x) for x in ax[beyond]),
+            " ".join("%.3f" % x for x in tx[beyond])))
+    used = r[fitted(r)]
     lines.append("celerity of the leading crest along the axis (r = "
                  "%.1f-%.1f m) %.3f m/s; sqrt(g (h + a)) %.3f m/s (%+.1f %%); "
                  "linear phase speed at its period %.3f m/s" % (
-                     fitted[0], fitted[-1], c, shallow,
+                     used[0], used[-1], c, shallow,
                      100 * (c / shallow - 1), linear))
     cf, pairs, local = face_celerity(case)
     lines.append("its rising face (first eta >= 0.8 a) %.3f m/s; between "
