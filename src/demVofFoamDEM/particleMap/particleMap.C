@@ -127,7 +127,12 @@ bool Foam::demVof::particleMap::meets
 }
 
 
-void Foam::demVof::particleMap::route(const pointField& x, const scalarField& d)
+void Foam::demVof::particleMap::route
+(
+    const labelList& tag,
+    const pointField& x,
+    const scalarField& d
+)
 {
     const label nProcs = Pstream::nProcs();
     List<DynamicList<label>> send(nProcs);
@@ -180,6 +185,33 @@ void Foam::demVof::particleMap::route(const pointField& x, const scalarField& d)
         n += recvSizes[proci];
     }
     nRemote_ = n;
+
+    // The particles received in the order of their tags, not of the
+    // LIGGGHTS ranks that sent them: every sum over the particles of a cell
+    // is then the same whatever LIGGGHTS' decomposition, which a restart,
+    // a balance or another number of ranks changes
+    labelList rtag(tag);
+    exchangeTimer.resetTime();
+    mapDistribute(n, labelListList(subMap), labelListList(constructMap))
+        .distribute(rtag);
+    exchangeTime_ += exchangeTimer.elapsedTime();
+
+    labelList slot(n);
+    {
+        labelList order;
+        sortedOrder(rtag, order);
+        forAll(order, s)
+        {
+            slot[order[s]] = s;
+        }
+    }
+    for (labelList& slots : constructMap)
+    {
+        for (label& k : slots)
+        {
+            k = slot[k];
+        }
+    }
 
     map_.reset
     (
@@ -410,7 +442,7 @@ void Foam::demVof::particleMap::update
 )
 {
     nLocal_ = tag.size();
-    route(x, d);
+    route(tag, x, d);
     locate(tag, x, d);
 }
 

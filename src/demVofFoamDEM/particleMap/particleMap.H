@@ -22,7 +22,11 @@ Description
     all-to-all gather); there the void fraction model gives the weights of
     its cells, which are normalised over all ranks.  A particle whose
     centre no rank holds is outside the mesh: found() is 0 for it and it
-    gets no cells.
+    gets no cells.  A rank holds the particles it receives in the order of
+    their tags, so that the sums over particles into its cells do not
+    depend on LIGGGHTS' decomposition (a restart repeats the continued run
+    bit for bit in parallel too, when LIGGGHTS' balance moves a grain to
+    another rank).
 
     The pair average() / spread() carries values between cells and
     particles with the same weights: the weighted average of a cell field
@@ -128,8 +132,14 @@ class particleMap
         //- Does the ball (x, R) meet the box?
         static bool meets(const boundBox& bb, const point& x, const scalar R);
 
-        //- Route the particles to the ranks that map them
-        void route(const pointField& x, const scalarField& d);
+        //- Route the particles to the ranks that map them; there they
+        //  are in the order of their tags
+        void route
+        (
+            const labelList& tag,
+            const pointField& x,
+            const scalarField& d
+        );
 
         //- The cells and raw weights of a particle and its periodic images
         //  on this rank; the sum of its weights and whether its centre (or
