@@ -312,7 +312,9 @@ def test_liquid_volume_conserved(movingBed):
 
 def test_liquid_fraction_bounded(movingBed):
     """alpha stays in [0, 1] within 1e-6 while the bed moves through the
-    interface (MULES bounds; the flux is made consistent with d(eps)/dt)."""
+    interface (MULES bounds; the flux is made consistent with d(eps)/dt),
+    with the tutorials' projection tolerance, 1e-6 (measured 2026-12-21:
+    1 + 3.4e-8 as with 1e-10; 1e-4 gives 1 + 2.6e-7, 1e-3 1 + 5e-6)."""
     bounds = foam.alpha_bounds(movingBed)
     assert bounds[:, 0].min() > -1e-6
     assert bounds[:, 1].max() < 1 + 1e-6

@@ -75,6 +75,19 @@ def cp(case):
     return case.path / "constant" / "couplingProperties"
 
 
+def fvSolution(case):
+    return case.path / "system" / "fvSolution"
+
+
+# The projection's own solver entry in the template (tests/cases/demRestart)
+PHIEPS_ENTRY = """    PhiEps
+    {
+        $p_rghFinal;
+        tolerance       1e-6;
+    }
+"""
+
+
 def create(case):
     """The grains' first stage (LIGGGHTS alone), to be edited"""
     return case.path / "DEM" / "in.create"
@@ -170,6 +183,17 @@ ERRORS = {
                           'input       "DEM/in.liggghts";\n'
                           '    couplingInterval 0;'),
         [r"couplingInterval", r"couplingProperties\.DEM", r">= 1"]),
+    "relative tolerance of the void-fraction projection": (
+        lambda c: replace(fvSolution(c), "tolerance       1e-6;",
+                          "tolerance       1e-6;\n        relTol 0.01;"),
+        [r"void-fraction projection \(PhiEps\)", r"system/fvSolution",
+         r"solvers\.PhiEps", r"relTol is 0\.01", r"Allowed: relTol 0"]),
+    "void-fraction projection matched by a pattern": (
+        lambda c: (replace(fvSolution(c), "    p_rgh\n",
+                           '    "(p_rgh|PhiEps)"\n'),
+                   replace(fvSolution(c), PHIEPS_ENTRY, "")),
+        [r'solvers entry "\(p_rgh\|PhiEps\)"', r"relTol is 0\.01",
+         r"Allowed: relTol 0", r"PhiEps \{ \$p_rghFinal; tolerance"]),
     "unknown particle force": (
         lambda c: replace(cp(c), "particles   DEM;",
                           "particles   DEM;\nforces { lift {} }"),

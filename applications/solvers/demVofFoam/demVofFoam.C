@@ -87,6 +87,9 @@ int main(int argc, char *argv[])
     #include "VoF/createAlphaFluxes.H"   // interFoam's, from $FOAM_SOLVERS
     #include "checkSchemes.H"
     #include "checkWaveModels.H"
+    {
+        #include "projectionControls.H"
+    }
 
     turbulence->validate();
 

@@ -5,9 +5,11 @@
 //
 // Phi (PhiEps, solved from zero each time, so that a restarted run repeats
 // the continuous one) is zero on the patches where p_rgh is fixed (fluid
-// leaves or enters there) and has zero gradient elsewhere; p_rghFinal's
-// solver settings.
+// leaves or enters there) and has zero gradient elsewhere; its solver
+// settings: projectionControls.H.
 {
+    #include "projectionControls.H"
+
     PhiEps == dimensionedScalar(PhiEps.dimensions(), Zero);
 
     for (label nonOrth = 0; nonOrth <= pimple.nNonOrthCorr(); ++nonOrth)
@@ -20,7 +22,7 @@
         PhiEqn -= dEpsdt;
 
         PhiEqn.setReference(pRefCell, 0);
-        PhiEqn.solve(mesh.solver(p_rgh.select(true)));
+        PhiEqn.solve(PhiEpsControls);
 
         if (nonOrth == pimple.nNonOrthCorr())
         {
