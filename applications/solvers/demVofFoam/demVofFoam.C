@@ -87,6 +87,7 @@ int main(int argc, char *argv[])
     #include "VoF/createAlphaFluxes.H"   // interFoam's, from $FOAM_SOLVERS
     #include "checkSchemes.H"
     #include "checkWaveModels.H"
+    if (solids.changing())
     {
         #include "projectionControls.H"
     }

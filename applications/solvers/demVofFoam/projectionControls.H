@@ -3,7 +3,9 @@
 // p_rghFinal's.  PhiEps is solved from zero, so a relTol would stop at a
 // fraction of the first residual whatever the step: the entry used must have
 // relTol 0 and say how far in its tolerance.  Checked before the first step
-// and on every use (fvSolution may be edited during a run).
+// when the void fraction moves (an interFoam case, whose p_rghFinal may have
+// a relTol, is not concerned) and on every use (fvSolution may be edited
+// during a run).
 
 const dictionary& solvers = mesh.solutionDict().subDict("solvers");
 const auto PhiEpsEntry = solvers.csearch(PhiEps.name());
