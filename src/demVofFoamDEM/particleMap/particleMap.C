@@ -127,7 +127,7 @@ bool Foam::demVof::particleMap::meets
 }
 
 
-void Foam::demVof::particleMap::route
+Foam::labelList Foam::demVof::particleMap::route
 (
     const labelList& tag,
     const pointField& x,
@@ -196,14 +196,12 @@ void Foam::demVof::particleMap::route
         .distribute(rtag);
     exchangeTime_ += exchangeTimer.elapsedTime();
 
+    labelList order;
+    sortedOrder(rtag, order);
     labelList slot(n);
+    forAll(order, s)
     {
-        labelList order;
-        sortedOrder(rtag, order);
-        forAll(order, s)
-        {
-            slot[order[s]] = s;
-        }
+        slot[order[s]] = s;
     }
     for (labelList& slots : constructMap)
     {
@@ -217,6 +215,8 @@ void Foam::demVof::particleMap::route
     (
         new mapDistribute(n, std::move(subMap), std::move(constructMap))
     );
+
+    return labelList(UIndirectList<label>(rtag, order));
 }
 
 
@@ -280,18 +280,17 @@ Foam::vector Foam::demVof::particleMap::weigh
 
 void Foam::demVof::particleMap::locate
 (
-    const labelList& tag,
+    const labelList& rtag,
     const pointField& x,
     const scalarField& d
 )
 {
-    // What the ranks that map a particle need of it
+    // What the ranks that map a particle need of it (the tags came with
+    // the routing)
     pointField rx(x);
     scalarField rd(d);
-    labelList rtag(tag);
     distribute(rx);
     distribute(rd);
-    distribute(rtag);
 
     const scalarField& Vc = mesh_.V();
     const scalar maxRatio = model_.maxDiameterRatio();
@@ -442,8 +441,7 @@ void Foam::demVof::particleMap::update
 )
 {
     nLocal_ = tag.size();
-    route(tag, x, d);
-    locate(tag, x, d);
+    locate(route(tag, x, d), x, d);
 }
 
 

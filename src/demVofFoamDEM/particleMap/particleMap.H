@@ -133,8 +133,8 @@ class particleMap
         static bool meets(const boundBox& bb, const point& x, const scalar R);
 
         //- Route the particles to the ranks that map them; there they
-        //  are in the order of their tags
-        void route
+        //  are in the order of their tags, which it returns
+        labelList route
         (
             const labelList& tag,
             const pointField& x,
@@ -153,10 +153,11 @@ class particleMap
             DynamicList<scalar>& weights
         ) const;
 
-        //- Locate the routed particles in this mesh
+        //- Locate the routed particles (rtag: their tags, from route) in
+        //  this mesh
         void locate
         (
-            const labelList& tag,
+            const labelList& rtag,
             const pointField& x,
             const scalarField& d
         );
