@@ -167,6 +167,51 @@ Foam::functionObjects::surfaceElevation::verticalRange(const cell& c) const
 }
 
 
+bool Foam::functionObjects::surfaceElevation::rightPrism
+(
+    const cell& c,
+    const FixedList<scalar, 2>& range
+) const
+{
+    const pointField& pts = mesh_.points();
+    const faceList& faces = mesh_.faces();
+    const pointField& fc = mesh_.faceCentres();
+    const scalar height = range[1] - range[0];
+    const scalar tol = 1e-9;
+
+    for (const label facei : c)
+    {
+        const face& f = faces[facei];
+        forAll(f, i)
+        {
+            const scalar z = pts[f[i]] & up_;
+            if
+            (
+                mag(z - range[0]) > tol*height
+             && mag(z - range[1]) > tol*height
+            )
+            {
+                return false;
+            }
+
+            // The triangle about the face centre, as chord() cuts it
+            const vector n =
+                (pts[f[i]] - fc[facei]) ^ (pts[f.nextLabel(i)] - fc[facei]);
+            const scalar nMag = mag(n);
+            if (nMag > VSMALL)
+            {
+                const scalar cosine = mag(n & up_)/nMag;
+                if (cosine > tol && cosine < 1 - tol)
+                {
+                    return false;
+                }
+            }
+        }
+    }
+    return true;
+}
+
+
 void Foam::functionObjects::surfaceElevation::calcChords()
 {
     const boundBox meshBb(mesh_.points(), true);
@@ -182,6 +227,7 @@ void Foam::functionObjects::surfaceElevation::calcChords()
     lengths_.setSize(locations_.size());
     lows_.setSize(locations_.size());
     cellRange_.setSize(locations_.size());
+    prism_.setSize(locations_.size());
     entry_.setSize(locations_.size());
 
     forAll(locations_, gaugei)
@@ -193,6 +239,7 @@ void Foam::functionObjects::surfaceElevation::calcChords()
         DynamicList<scalar> lengths;
         DynamicList<scalar> lows;
         DynamicList<FixedList<scalar, 2>> ranges;
+        DynamicList<bool> prisms;
         scalar lowest = GREAT;
 
         forAll(mesh_.cells(), celli)
@@ -209,6 +256,7 @@ void Foam::functionObjects::surfaceElevation::calcChords()
                 lengths.append(tMax - tMin);
                 lows.append((p & up_) + tMin);
                 ranges.append(verticalRange(c));
+                prisms.append(rightPrism(c, ranges.last()));
                 lowest = min(lowest, (p & up_) + tMin);
             }
         }
@@ -217,6 +265,7 @@ void Foam::functionObjects::surfaceElevation::calcChords()
         lengths_[gaugei].transfer(lengths);
         lows_[gaugei].transfer(lows);
         cellRange_[gaugei].transfer(ranges);
+        prism_[gaugei].transfer(prisms);
         entry_[gaugei] = returnReduce(lowest, minOp<scalar>());
 
         if (entry_[gaugei] > 0.5*GREAT)
@@ -397,6 +446,7 @@ bool Foam::functionObjects::surfaceElevation::write()
     {
         const labelList& cells = cells_[gaugei];
         const scalarList& lengths = lengths_[gaugei];
+        const boolList& prism = prism_[gaugei];
 
         // Cells the surface does not cut are all liquid or all air to
         // this tolerance
@@ -407,7 +457,7 @@ bool Foam::functionObjects::surfaceElevation::write()
         {
             const scalar a = alpha[cells[i]];
 
-            if (a >= 1 - tol)
+            if (a >= 1 - tol || (a > tol && prism[i]))
             {
                 liquid += a*lengths[i];
             }

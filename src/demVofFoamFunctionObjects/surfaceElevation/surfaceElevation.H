@@ -32,9 +32,13 @@ Description
     that leaves the cell's liquid volume alpha V below it (found by
     bisection on the cell's exact volume under a plane).  That is exact for
     a horizontal surface in any convex cell, inclined or sheared ones of a
-    body-fitted mesh included; on a Cartesian grid it is alpha times the
-    chord.  The line is assumed filled with liquid from below (no air below
-    the surface).  The elevation written is h - stillLevel.
+    body-fitted mesh included.  In a right prism (horizontal top and
+    bottom, vertical sides: every cell of a Cartesian grid) the volume under
+    a plane is linear in its height, and the liquid part is alpha times the
+    chord, taken without the bisection (the bisection cost 23 ms a step
+    for lituyaBay's four gauges, a tenth of the run).  The line is assumed
+    filled with liquid from below (no air below the surface).  The
+    elevation written is h - stillLevel.
 
     "Vertical" is opposite to gravity (constant/g) unless direction is
     given.  Gauges are moved by 1e-9 of the mesh size off cell faces and
@@ -116,6 +120,9 @@ class surfaceElevation
         //  highest points
         List<List<FixedList<scalar, 2>>> cellRange_;
 
+        //- Per gauge and cell: is the cell a right prism along up?
+        List<boolList> prism_;
+
 
     // Private Member Functions
 
@@ -145,6 +152,14 @@ class surfaceElevation
 
         //- The cell's lowest and highest point along up
         FixedList<scalar, 2> verticalRange(const cell& c) const;
+
+        //- Is the cell a right prism along up: every point at its lowest
+        //  or highest height, every face triangle horizontal or vertical?
+        bool rightPrism
+        (
+            const cell& c,
+            const FixedList<scalar, 2>& range
+        ) const;
 
         //- Liquid part of the chord of gauge gaugei in its i-th cell, of
         //  liquid fraction a: the chord below the horizontal plane that
