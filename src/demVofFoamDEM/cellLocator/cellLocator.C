@@ -118,6 +118,28 @@ void Foam::demVof::cellLocator::fillBins()
             binCells_[b][fill[b]++] = celli;
         }
     }
+
+    // The centres, one bin each (a centre is inside the mesh's box)
+    const pointField& cc = mesh_.cellCentres();
+    labelList centreBin(mesh_.nCells());
+    nPerBin = Zero;
+    forAll(cc, celli)
+    {
+        label b = bin(cc[celli]);
+        if (b < 0)
+        {
+            b = binsOf(boundBox(cc[celli], cc[celli]))[0];
+        }
+        centreBin[celli] = b;
+        ++nPerBin[b];
+    }
+    centreBinCells_.setSize(nPerBin);
+    fill = Zero;
+    forAll(centreBin, celli)
+    {
+        const label b = centreBin[celli];
+        centreBinCells_[b][fill[b]++] = celli;
+    }
 }
 
 
@@ -132,8 +154,7 @@ Foam::demVof::cellLocator::cellLocator(const polyMesh& mesh)
     nBins_(1, 1, 1),
     binSize_(Zero),
     binCells_(),
-    mark_(mesh.nCells(), -1),
-    query_(0)
+    centreBinCells_()
 {
     const scalarField& V = mesh.cellVolumes();
 
@@ -208,8 +229,9 @@ void Foam::demVof::cellLocator::cellsNear
     {
         return;
     }
-    ++query_;
 
+    // The bins of the sphere's box, and in each row of bins along x only
+    // those the sphere meets
     label lo[3], hi[3];
     for (direction k = 0; k < 3; ++k)
     {
@@ -223,21 +245,50 @@ void Foam::demVof::cellLocator::cellsNear
         }
     }
 
+    // Distance from p to the interval of bins i along direction k
+    auto gap = [&](const direction k, const label i)
+    {
+        const scalar b0 = bb_.min()[k] + i*binSize_[k];
+        return max(max(b0 - p[k], p[k] - b0 - binSize_[k]), scalar(0));
+    };
+
     const pointField& cc = mesh_.cellCentres();
     const scalar R2 = sqr(R);
 
     for (label k = lo[2]; k <= hi[2]; ++k)
-    for (label j = lo[1]; j <= hi[1]; ++j)
-    for (label i = lo[0]; i <= hi[0]; ++i)
     {
-        for (const label celli : binCells_[i + nBins_[0]*(j + nBins_[1]*k)])
+        const scalar dz2 = sqr(gap(2, k));
+        for (label j = lo[1]; j <= hi[1]; ++j)
         {
-            if (mark_[celli] != query_)
+            const scalar rest = R2 - dz2 - sqr(gap(1, j));
+            if (rest < 0)
             {
-                mark_[celli] = query_;
-                if (magSqr(cc[celli] - p) < R2)
+                continue;
+            }
+            // (padded against round-off at a bin's edge)
+            const scalar w = std::sqrt(rest)*(1 + 1e-12) + 1e-12*R;
+            const label i0 = max
+            (
+                lo[0],
+                label(std::floor((p[0] - w - bb_.min()[0])/binSize_[0]))
+            );
+            const label i1 = min
+            (
+                hi[0],
+                label(std::floor((p[0] + w - bb_.min()[0])/binSize_[0]))
+            );
+            for (label i = i0; i <= i1; ++i)
+            {
+                for
+                (
+                    const label celli
+                  : centreBinCells_[i + nBins_[0]*(j + nBins_[1]*k)]
+                )
                 {
-                    cells.append(celli);
+                    if (magSqr(cc[celli] - p) < R2)
+                    {
+                        cells.append(celli);
+                    }
                 }
             }
         }

@@ -18,7 +18,9 @@ Description
     one cell per bin, a query tests only the cells of its bin (a box test
     first, the exact point-in-cell test only for cells that are not
     axis-aligned boxes).  A seed cell, e.g. the cell of the particle at the
-    last coupling, is tried first.
+    last coupling, is tried first.  The cells near a point (cellsNear, for
+    the kernels) come from a second binning of the cell centres, each cell
+    in one bin, over the bins the sphere meets.
 
 SourceFiles
     cellLocator.C
@@ -64,9 +66,8 @@ class cellLocator
         //- Cells whose bounding box meets each bin
         CompactListList<label> binCells_;
 
-        //- Marks of the last query of cellsNear, to list each cell once
-        mutable labelList mark_;
-        mutable label query_;
+        //- Cells whose centre is in each bin (each cell in one bin)
+        CompactListList<label> centreBinCells_;
 
 
     // Private Member Functions
