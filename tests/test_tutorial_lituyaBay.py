@@ -2,8 +2,9 @@
 standing for 125 grains of 4 mm, 1.6 s): Gilbert Inlet's cross-section at
 1:675 against the flume of Fritz, Hager & Minor (2001).
 
-Slow (bin/test -m slow): the -test takes 9-18 minutes on two ranks and its
-1:1 twin (-test -field) as long, more than the suite's budget leaves."""
+Slow (bin/test -m slow): the -test takes 6 minutes on two ranks (18 on a
+slower machine) and its 1:1 twin (-test -field) as long, more than the
+suite's budget leaves, and the run-up criterion fails (README)."""
 
 import numpy as np
 import pytest
