@@ -8,7 +8,6 @@
 """
 
 import os
-import subprocess
 
 import numpy as np
 import pytest
@@ -90,28 +89,12 @@ def tiltedTank(workdir):
     vectors with GCC 12 (it writes into the field it reads), and a PISO
     loop built on it diverges within a few steps (docs/numerics.md)."""
     case = foam.Case.copy(foam.CASES / "tank", workdir / "tiltedTank")
-    bmd = case.path / "system" / "blockMeshDict"
-    text = bmd.read_text()
-    text = text.replace("(0 0 0.4) (0.5 0 0.4) (0.5 0.02 0.4) (0 0.02 0.4)",
-                        "(0.16 0 0.4) (0.66 0 0.4) (0.66 0.02 0.4) "
-                        "(0.16 0.02 0.4)")
-    text = text.replace("(25 1 20)", "(25 1 60)")
-    bmd.write_text(text)
-    case.run("blockMesh")
-    case.run("transformPoints", "-rotate-angle", "((0 1 0) 30)")
+    case.prepare_tilted_tank()
     case.foam_dict("0/alpha.water", "internalField", "uniform 1")
-    subprocess.run(["foamDictionary", "-entry", "PIMPLE.pRefPoint",
-                    "-remove", "system/fvSolution"], cwd=case.path,
-                   check=True, stdout=subprocess.DEVNULL)
-    case.foam_dict("system/fvSolution", "PIMPLE.pRefCell", 0)
+    case.close_tank_at_rest()
     case.foam_dict("system/controlDict", "endTime", 0.1)
     case.foam_dict("system/controlDict", "writeInterval", 0.1)
     case.foam_dict("system/controlDict", "adjustTimeStep", "no")
-    # At rest the pressure residual is round-off, normalised by a field
-    # balanced to round-off: O(1), and GAMG ran to its 1000 iterations in
-    # every solve (50 s) without changing the answer
-    for solver in ("p_rgh", "p_rghFinal"):
-        case.foam_dict("system/fvSolution", "solvers.%s.maxIter" % solver, 20)
     case.run("demVofFoam")
     return case
 

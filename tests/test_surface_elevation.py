@@ -5,8 +5,6 @@ rotated grid, whose cells are cut by bisection on their exact volume under
 a plane.  The liquid fraction is setAlphaField's exact one for a plane.
 """
 
-import subprocess
-
 import pytest
 
 from demvof import data
@@ -45,17 +43,9 @@ def level(request, workdir):
     name = request.param
     case = foam.Case.copy(foam.CASES / "tank", workdir / ("se_" + name))
     if name == "tilted":
-        bmd = case.path / "system" / "blockMeshDict"
-        text = bmd.read_text()
-        text = text.replace(
-            "(0 0 0.4) (0.5 0 0.4) (0.5 0.02 0.4) (0 0.02 0.4)",
-            "(0.16 0 0.4) (0.66 0 0.4) (0.66 0.02 0.4) (0.16 0.02 0.4)")
-        text = text.replace("(25 1 20)", "(25 1 60)")
-        bmd.write_text(text)
-    case.run("blockMesh")
-    if name == "tilted":
-        case.run("transformPoints", "-rotate-angle", "((0 1 0) 30)")
+        case.prepare_tilted_tank()
     else:
+        case.run("blockMesh")
         case.run("transformPoints", "-translate", "(0 0 -0.1)")
     (case.path / "system" / "setAlphaFieldDict").write_text(
         "FoamFile { version 2.0; format ascii; class dictionary;"
@@ -63,12 +53,7 @@ def level(request, workdir):
         "field alpha.water;\ntype plane;\n"
         "origin (0 0 %.17g);\ndirection (0 0 1);\n" % LEVEL)
     case.run("setAlphaField")
-    subprocess.run(["foamDictionary", "-entry", "PIMPLE.pRefPoint",
-                    "-remove", "system/fvSolution"], cwd=case.path,
-                   check=True, stdout=subprocess.DEVNULL)
-    case.foam_dict("system/fvSolution", "PIMPLE.pRefCell", 0)
-    for solver in ("p_rgh", "p_rghFinal"):
-        case.foam_dict("system/fvSolution", "solvers.%s.maxIter" % solver, 20)
+    case.close_tank_at_rest()
     case.foam_dict("system/controlDict", "endTime", 0.001)
     case.foam_dict("system/controlDict", "writeInterval", 1)
     case.foam_dict("system/controlDict", "adjustTimeStep", "no")

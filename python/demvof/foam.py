@@ -121,6 +121,35 @@ class Case:
         self.run("subsetMesh", "-overwrite", "fluidCells", "-patch", "slope")
         self.run("setFields")
 
+    def prepare_tilted_tank(self):
+        """Mesh of the tank case sheared by 22 degrees and rotated by 30
+        degrees about y, with thin cells (2 cm by 7 mm) whose faces are
+        neither horizontal nor vertical: blockMesh, transformPoints."""
+        bmd = self.path / "system" / "blockMeshDict"
+        text = bmd.read_text()
+        text = text.replace(
+            "(0 0 0.4) (0.5 0 0.4) (0.5 0.02 0.4) (0 0.02 0.4)",
+            "(0.16 0 0.4) (0.66 0 0.4) (0.66 0.02 0.4) (0.16 0.02 0.4)")
+        text = text.replace("(25 1 20)", "(25 1 60)")
+        bmd.write_text(text)
+        self.run("blockMesh")
+        self.run("transformPoints", "-rotate-angle", "((0 1 0) 30)")
+
+    def close_tank_at_rest(self):
+        """The tank case full or partly full of water at rest: the
+        pressure referenced in cell 0 (its pRefPoint may lie outside a
+        moved mesh), and the pressure solvers held to 20 iterations: at
+        rest the residual is round-off normalised by a field balanced to
+        round-off, O(1), and GAMG otherwise runs to its 1000 iterations in
+        every solve without changing the answer."""
+        subprocess.run(["foamDictionary", "-entry", "PIMPLE.pRefPoint",
+                        "-remove", "system/fvSolution"], cwd=self.path,
+                       check=True, stdout=subprocess.DEVNULL)
+        self.foam_dict("system/fvSolution", "PIMPLE.pRefCell", 0)
+        for solver in ("p_rgh", "p_rghFinal"):
+            self.foam_dict("system/fvSolution", "solvers.%s.maxIter" % solver,
+                           20)
+
     def log(self, name):
         return (self.path / ("log." + name)).read_text(errors="replace")
 
