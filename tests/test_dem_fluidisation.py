@@ -14,7 +14,9 @@ It runs on two ranks side by side across the periodic direction x.
 
 Parcels (coarse graining) of factors 2 and 3, the same bed in a column
 2 cm wide, hold their weight within 3 % and fluidise within 12 % of the
-real grains' U_mf (below).
+real grains' U_mf (below).  Inside a deeper packed bed of parcels of 1.2
+cells, spread wider inside the bed than at its edges (the kernel's
+`interiorRatio`), the pressure gradient is Ergun's within 5 %.
 """
 
 import numpy as np
@@ -32,28 +34,34 @@ T_SETTLE, T_RAMP, T_END = 0.4, 2.0, 2.4
 U_MAX = 3.5 * U_MF
 
 
-def run_bed(workdir, f=1, width=L[0], cell=0.0025):
+def run_bed(workdir, f=1, width=L[0], cell=0.0025, top=0.026, height=L[2],
+            ramp=(T_SETTLE, T_RAMP, U_MAX, T_END),
+            probes=(0.5 * DISTRIBUTOR, 0.045), kernel="", name=None):
     """The bed of real grains (f = 1) or of parcels of f^3 grains (diameter
-    f D on a lattice f times as wide), in a column `width` wide, cells
-    `cell` across (2.5 mm high)."""
+    f D on a lattice f times as wide) filling 6 mm to `top`, in a column
+    `width` wide and `height` high, cells `cell` across (2.5 mm high); the
+    inflow from 0 at ramp[0] to ramp[2] at ramp[1], run to ramp[3]; the
+    pressure probed at the heights `probes`; `kernel`: settings of the
+    kernel void fraction."""
     n = int(round(width / cell))
     particles = (
         "lattice sc %g origin 0.5 0.5 0.5\n"
-        "region fill block 0 %g 0 %g 0.006 0.026 units box\n"
+        "region fill block 0 %g 0 %g 0.006 %g units box\n"
         "create_atoms 1 region fill\n"
         "set atom * diameter %g density %g"
-        % (1.1 * f * D, width, width, f * D, RHO_P))
+        % (1.1 * f * D, width, width, top, f * D, RHO_P))
     inlet = ("uniformFixedValue; value uniform (0 0 0); uniformValue table "
              "((0 (0 0 0)) (%g (0 0 0)) (%g (0 0 %g)) (%g (0 0 %g)))"
-             % (T_SETTLE, T_RAMP, U_MAX, T_END + 1, U_MAX))
+             % (ramp[0], ramp[1], ramp[2], ramp[3] + 1, ramp[2]))
     case = dem.dem_box(
-        workdir, "fluidBed_f%d" % f, (width, width, L[2]), (n, n, 20),
+        workdir, name or "fluidBed_f%d" % f, (width, width, height),
+        (n, n, int(round(height / 0.0025))),
         particles, template="fluidBed",
-        INLET=inlet, ENDTIME=T_END, MAXDELTAT=1e-3, WRITEINTERVAL=0.1,
+        INLET=inlet, ENDTIME=ramp[3], MAXDELTAT=1e-3, WRITEINTERVAL=0.1,
         YOUNG=5e6, DEMDT=1e-5, SKIN=2e-4, FRICTION=0.0,
-        PROBEX=0.5 * width, PROBEY=0.5 * width, PROBEZ0=0.5 * DISTRIBUTOR,
-        PROBEZ1=0.045,
-        VOIDFRACTION="kernel")
+        PROBEX=0.5 * width, PROBEY=0.5 * width, PROBEZ0=probes[0],
+        PROBEZ1=probes[1],
+        VOIDFRACTION="kernel" + ("; " + kernel if kernel else ""))
     # The DEM floor is the distributor, above the inlet
     text = (case.path / "DEM" / "in.liggghts").read_text()
     text = text.replace("primitive type 1 zplane 0.0",
@@ -176,3 +184,49 @@ def test_parcel_minimum_fluidisation_velocity(parcelBed, fluidBed):
     f, case = parcelBed
     assert minimum_fluidisation(case) == pytest.approx(
         minimum_fluidisation(fluidBed), rel=0.12)
+
+
+# A packed bed of parcels of 1.2 cells, deep enough to have an inside (432
+# parcels of f = 3, 6 mm to 46 mm, settled 5-31 mm): the pressure gradient
+# between 12 and 22 mm, where the inflow rises to 0.6 U_mf, against Ergun's
+# at the solid fraction there (the spheres' exact volume between those
+# heights).  A packed parcel spread over its diameter samples its own
+# volume: the gradient is 1.22 x Ergun's with the default spread (real
+# grains in a 1 cm column, 39 mm deep: 0.96).  Spread over 1.5 d inside
+# the bed and d at its edges (`interiorRatio 1.5`), 1.04 (docs/METHOD.md).
+# It is the kernel's option, not its default: on the shallow bed above the
+# parcels of f = 3 then hold only 0.93 of their weight.
+DEEP_SETTLE, DEEP_RAMP = 0.9, 1.2
+DEEP_PROBES = (0.012, 0.022)
+
+
+@pytest.fixture(scope="module")
+def deepParcelBed(workdir):
+    return run_bed(workdir, 3, PARCEL_WIDTH, PARCEL_CELL, top=0.046,
+                   height=0.06, ramp=(DEEP_SETTLE, DEEP_RAMP, 0.6 * U_MF,
+                                      DEEP_RAMP),
+                   probes=DEEP_PROBES, kernel="interiorRatio 1.5",
+                   name="deepParcelBed")
+
+
+def test_packed_parcel_bed_interior_is_ergun(deepParcelBed):
+    """Inside the packed bed of parcels the pressure gradient is Ergun's at
+    its solid fraction within 5 % (least squares over the ramp from 0.1 to
+    0.6 U_mf, where the bed does not move)."""
+    case = deepParcelBed
+    data = foam.read_dat(case.path / "postProcessing" / "bedPressure" / "0"
+                         / "p_rgh")
+    t, grad = data[:, 0], (data[:, 1] - data[:, 2]) / np.diff(DEEP_PROBES)
+    U = np.interp(t, [DEEP_SETTLE, DEEP_RAMP], [0, 0.6 * U_MF])
+    z0, z1 = DEEP_PROBES
+    p = [p for tt, p in dem.particle_series(case)
+         if abs(tt - DEEP_SETTLE) < 0.051][0]
+    z, r = p["points"][:, 2], p["radius"]
+    a, b = np.clip(z0 - z, -r, r), np.clip(z1 - z, -r, r)
+    solid = np.sum(np.pi * ((b - a) * r**2 - (b**3 - a**3) / 3)) / (
+        PARCEL_WIDTH**2 * (z1 - z0))
+    ramp = (t > DEEP_SETTLE + 0.02) & (U > 0.1 * U_MF)
+    erg = dem.ergun(1 - solid, D, U[ramp])
+    ratio = np.sum(grad[ramp] * erg) / np.sum(erg**2)
+    assert 0.55 < solid < 0.7
+    assert ratio == pytest.approx(1, rel=0.05)

@@ -222,6 +222,13 @@ ERRORS = {
                           "    looseRadiusRatio 3;"),
         [r"looseRadiusRatio 3 is below radiusRatio 4",
          r"couplingProperties", r"Allowed: looseRadiusRatio >= radiusRatio"]),
+    "kernel interior spread beyond the loose one": (
+        lambda c: replace(cp(c), "type        divided;",
+                          "type        kernel;\n    interiorRatio 4;"),
+        [r"interiorRatio 4 spreads a packed particle over 8 radii",
+         r"couplingProperties",
+         r"Allowed: 1 <= interiorRatio <= "
+         r"looseRadiusRatio/radiusRatio \(3\)"]),
     "unknown particle force": (
         lambda c: replace(cp(c), "particles   DEM;",
                           "particles   DEM;\nforces { lift {} }"),

@@ -335,6 +335,7 @@ void Foam::demVof::particleMap::locate
     distribute(rx);
     distribute(rd);
     distribute(rdMap);
+    rX_ = rx;
 
     const scalarField& Vc = mesh_.V();
     const scalar maxRatio = model_.maxDiameterRatio();
@@ -573,7 +574,8 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
     // The solid fraction of the particles as now located, sampled at each
     // particle, less its own share: the others' solid fraction around it
     const scalarField V(constant::mathematical::pi/6.0*pow3(d));
-    const scalarField sAt(average(scalarField(spread(V))));
+    const scalarField sCells(spread(V));
+    const scalarField sAt(average(sCells));
 
     List<scalar> own(V);
     distribute(own);
@@ -592,9 +594,28 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
     reverseSum(own);
 
     // From the packed diameter (neighbours at packedFraction or more) to
-    // the loose one (none) linearly
+    // the loose one (none) linearly; a packed one inside a dense mass
+    // (the neighbours' moment 0) over interiorRatio times it, at the
+    // mass's edge (the moment edgeMoment or more) over it
     const scalar factor = model_.looseRadiusFactor();
     const scalar sPacked = model_.packedFraction();
+    const scalar interior = model_.interiorRatio();
+
+    // The edge is looked for within twice the radius the particle would
+    // have inside the mass (within the first pass's cells): over that
+    // radius itself the neighbours' centroid is too lumpy, over the loose
+    // radius every particle of a mass thinner than it is near an edge
+    // (docs/METHOD.md, Parcels)
+    tmp<scalarField> tedge;
+    if (interior > 1)
+    {
+        scalarField Rin(d.size());
+        forAll(Rin, i)
+        {
+            Rin[i] = 2*model_.spreadRadius(0.5*interior*d[i], DeltaMax_);
+        }
+        tedge = edgeMoments(V, Rin, sCells);
+    }
 
     tmp<scalarField> tdMap(new scalarField(d));
     scalarField& dMap = tdMap.ref();
@@ -602,10 +623,81 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
     {
         const scalar sOthers = max(sAt[i] - own[i], scalar(0));
         const scalar loose = 1 - min(sOthers/sPacked, scalar(1));
-        dMap[i] *= 1 + (factor*spreadScale[i] - 1)*loose;
+
+        scalar packed = 1;
+        if (tedge.valid())
+        {
+            const scalar edge =
+                min(tedge()[i]/model_.edgeMoment(), scalar(1));
+            packed = interior - (interior - 1)*edge;
+        }
+
+        dMap[i] *= packed + (factor*spreadScale[i] - packed)*loose;
     }
 
     return tdMap;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::edgeMoments
+(
+    const scalarField& V,
+    const scalarField& R,
+    const scalarField& sCells
+) const
+{
+    List<scalar> Vp(V);
+    List<scalar> Rp(R);
+    distribute(Vp);
+    distribute(Rp);
+
+    const scalarField& Vc = mesh_.V();
+    const vectorField& cc = mesh_.cellCentres();
+
+    // Per mapped particle: the others' solid weighted by the kernel over
+    // R, and its first moment
+    List<vector> moment(nRemote_, Zero);
+    List<scalar> solid(nRemote_, Zero);
+    forAll(moment, j)
+    {
+        const labelList& cells = rCells_[j];
+        const scalarList& w = rWeights_[j];
+        forAll(cells, k)
+        {
+            const label c = cells[k];
+
+            // The offset to the cell's nearest periodic image
+            vector dx(cc[c] - rX_[j]);
+            for (const vector& shift : images_)
+            {
+                const vector t(cc[c] - shift - rX_[j]);
+                if (magSqr(t) < magSqr(dx))
+                {
+                    dx = t;
+                }
+            }
+
+            const scalar q2 = magSqr(dx)/sqr(Rp[j]);
+            if (q2 < 1)
+            {
+                // The others' solid fraction: less this particle's share
+                const scalar s = sCells[c] - Vp[j]*w[k]/Vc[c];
+                const scalar ws = Vc[c]*pow3(1 - q2)*s;
+                moment[j] += ws*dx;
+                solid[j] += ws;
+            }
+        }
+    }
+    reverseSum(moment);
+    reverseSum(solid);
+
+    tmp<scalarField> tedge(new scalarField(nLocal_, Zero));
+    scalarField& edge = tedge.ref();
+    forAll(edge, i)
+    {
+        edge[i] = mag(moment[i])/(R[i]*max(solid[i], VSMALL));
+    }
+    return tedge;
 }
 
 

@@ -128,6 +128,9 @@ class particleMap
         labelListList rCells_;
         List<scalarList> rWeights_;
 
+        //- Per mapped particle: its centre (for the neighbours' moment)
+        pointField rX_;
+
         //- Until normalised: the numbers of spread weights and of the
         //  static split's (then the free cells' shares of the sphere)
         List<labelPair> nParts_;
@@ -283,6 +286,18 @@ class particleMap
         (
             const scalarField& d,
             const scalarField& spreadScale
+        ) const;
+
+        //- Per particle of this rank: how near it is to the edge of a
+        //  dense mass, |sum w s (x_c - x_p)|/(R sum w s) over the cells
+        //  within R of it (weights w = V_c K(|x_c - x_p|/R), s the others'
+        //  solid fraction, each cell at its nearest periodic image): 0
+        //  inside a uniform mass, about 0.25 at a plane edge
+        tmp<scalarField> edgeMoments
+        (
+            const scalarField& V,
+            const scalarField& R,
+            const scalarField& sCells
         ) const;
 
         //- Add the weights of cells to the lists of distinct cells

@@ -54,6 +54,14 @@ Foam::demVof::voidFractionModels::kernel::kernel(const dictionary& dict)
     cellRatio_
     (
         demVof::readBounded(dict, "cellRatio", 1, 1, 100, true, true)
+    ),
+    interiorRatio_
+    (
+        demVof::readBounded(dict, "interiorRatio", 1, 1, 10, true, true)
+    ),
+    edgeMoment_
+    (
+        demVof::readBounded(dict, "edgeMoment", 0.2, 0, 1, false, true)
     )
 {
     demVof::checkKeywords
@@ -62,7 +70,8 @@ Foam::demVof::voidFractionModels::kernel::kernel(const dictionary& dict)
         wordList
         ({
             "type", "minimum", "staticMinimum", "radiusRatio",
-            "looseRadiusRatio", "packedFraction", "cellRatio"
+            "looseRadiusRatio", "packedFraction", "cellRatio",
+            "interiorRatio", "edgeMoment"
         })
     );
 
@@ -73,6 +82,18 @@ Foam::demVof::voidFractionModels::kernel::kernel(const dictionary& dict)
             << " radiusRatio " << radiusRatio_ << nl
             << "    Allowed: looseRadiusRatio >= radiusRatio (equal: the"
             << " radius does not depend on the neighbours)"
+            << exit(FatalIOError);
+    }
+
+    if (interiorRatio_*radiusRatio_ > looseRadiusRatio_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "interiorRatio " << interiorRatio_ << " spreads a packed"
+            << " particle over " << interiorRatio_*radiusRatio_
+            << " radii, more than looseRadiusRatio " << looseRadiusRatio_
+            << nl
+            << "    Allowed: 1 <= interiorRatio <= looseRadiusRatio/"
+            << "radiusRatio (" << looseRadiusRatio_/radiusRatio_ << ")"
             << exit(FatalIOError);
     }
 }

@@ -34,7 +34,19 @@ Description
     over the loose radius, a parcel's scaled by its factor, at least
     packedFraction) spreads over radiusRatio r, so that the edge of a
     dense pile stays sharp; a loose one (none around it) over
-    looseRadiusRatio r, linearly in between.  A lone grain the size of a
+    looseRadiusRatio r, linearly in between.  With interiorRatio above 1
+    a packed particle inside a dense mass spreads over interiorRatio times
+    its packed radius, one at the mass's edge over the packed radius: the
+    edge is found from the first moment of the others' solid fraction s
+    within twice the interior radius, m = |sum_c w_c s_c (x_c - x_p)| /
+    (2 R_in sum_c w_c s_c), w_c = V_c K(|x_c - x_p|/(2 R_in)) (0 inside a
+    uniform mass, about 0.25 at a plane edge), linearly from m = 0 to m =
+    edgeMoment.  Inside a deep packed bed of parcels of 1.2 cells the
+    pressure gradient is then Ergun's within 5 % (1.22 x with R = d:
+    tests/test_dem_fluidisation.py); a bed of four parcels on a DEM floor
+    the fluid passes through loses part of its bottom layer's drag (it
+    held 0.93 of its weight), so it is not the default (docs/METHOD.md,
+    Parcels).  A lone grain the size of a
     cell otherwise hinders itself: its own volume lowers eps_p in its
     cells (for a 1.2 cm grain on 1 cm cells below 0.8: Ergun's branch) and
     its own wake moves the fluid it samples, both as (d/2R)^3; with R = 3 d
@@ -64,6 +76,10 @@ Usage
         packedFraction  0.3;    // neighbours' solid fraction of a packed
                                 // particle, in (0, 1]
         cellRatio       1;      // R >= cellRatio Delta_max, >= 1
+        interiorRatio   1;      // packed R inside a dense mass over that
+                                // at its edge, >= 1 (1: off)
+        edgeMoment      0.2;    // the neighbours' first moment of an edge
+                                // particle, in (0, 1]
     }
     \endverbatim
 
@@ -108,6 +124,12 @@ class kernel
         //- Spread radius over cell length
         scalar cellRatio_;
 
+        //- Packed spread inside a dense mass over that at its edge
+        scalar interiorRatio_;
+
+        //- Normalised first moment of the neighbours at a dense edge
+        scalar edgeMoment_;
+
 
 public:
 
@@ -146,6 +168,18 @@ public:
         virtual scalar packedFraction() const
         {
             return packedFraction_;
+        }
+
+        //- interiorRatio
+        virtual scalar interiorRatio() const
+        {
+            return interiorRatio_;
+        }
+
+        //- edgeMoment
+        virtual scalar edgeMoment() const
+        {
+            return edgeMoment_;
         }
 
         //- Yes: the kernel would spread volume into the static solid

@@ -173,6 +173,20 @@ public:
             return 1;
         }
 
+        //- Packed spread radius inside a dense mass over the packed one
+        //  at its edge (1: the same everywhere)
+        virtual scalar interiorRatio() const
+        {
+            return 1;
+        }
+
+        //- Normalised first moment of the others' solid fraction around a
+        //  particle at and above which it counts as at a dense edge
+        virtual scalar edgeMoment() const
+        {
+            return 1;
+        }
+
         //- Does the particle's volume go into cells with static solid by
         //  the part of the particle's own sphere they hold (sampled), the
         //  spread part only into cells without?  (particleMap)
