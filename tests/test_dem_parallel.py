@@ -7,6 +7,8 @@
   and gives the serial run's grains.
 - A grain in the air and a grain in the water each feel their own fluid's
   buoyancy.
+- A dense block of grains of 1.2 cells with the kernel's interiorRatio
+  maps on 2 ranks as serially.
 """
 
 import numpy as np
@@ -95,6 +97,45 @@ def test_serial_equals_parallel_fluid(serialParallel):
     assert np.max(np.abs(s.field("voidFraction", t)
                          - p.field("voidFraction", t))) < 1e-5
     assert np.max(np.abs(s.field("U", t) - p.field("U", t))) < 1e-5
+
+
+def dense_block(workdir, name, kernel, ranks):
+    """A frozen block of grains of 1.2 cells (3 mm on a 3.1 mm lattice,
+    2.5 mm cells) in a closed box, its edges inside the box and the
+    processor boundary (x = 1 cm) through it; one step."""
+    particles = (
+        "lattice sc 0.0031 origin 0.5 0.5 0.5\n"
+        "region fill block 0.001 0.019 0.001 0.019 0.001 0.02 units box\n"
+        "create_atoms 1 region fill\n"
+        "set atom * diameter 0.003 density 2500")
+    case = dem.dem_box(workdir, name, (0.02, 0.02, 0.04), (8, 8, 16),
+                       particles, VOIDFRACTION="kernel" + kernel,
+                       ENDTIME=1e-4, DELTAT=1e-4, MAXDELTAT=1e-4,
+                       WRITEINTERVAL=1e-4, INTEGRATOR="", PREFX=0.006)
+    case.run("blockMesh")
+    if ranks > 1:
+        case.decompose_dict(ranks, "x")
+        case.run("decomposePar")
+        case.run("demVofFoam", np=ranks)
+        case.run("reconstructPar")
+    else:
+        case.run("demVofFoam")
+    return case.field("particleFraction", case.latest_time())
+
+
+def test_interior_spread_serial_equals_parallel(workdir):
+    """The kernel's interiorRatio (a packed grain spread wider inside a
+    dense mass than at its edge, the edge from the neighbours' solid summed
+    over the ranks) maps the block on 2 ranks as serially, within 1e-10;
+    and it does act (a cell's fraction differs from the default's by more
+    than 0.01)."""
+    serial = dense_block(workdir, "denseBlock_serial",
+                         "; interiorRatio 1.5", 1)
+    parallel = dense_block(workdir, "denseBlock_parallel",
+                           "; interiorRatio 1.5", 2)
+    default = dense_block(workdir, "denseBlock_default", "", 1)
+    assert np.max(np.abs(serial - parallel)) < 1e-10
+    assert np.max(np.abs(serial - default)) > 0.01
 
 
 # --------------------------------------------------------------------------
