@@ -336,6 +336,7 @@ void Foam::demVof::particleMap::locate
     distribute(rd);
     distribute(rdMap);
     rX_ = rx;
+    rD_ = rd;
 
     const scalarField& Vc = mesh_.V();
     const scalar maxRatio = model_.maxDiameterRatio();
@@ -609,12 +610,7 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
     tmp<scalarField> tedge;
     if (interior > 1)
     {
-        scalarField Rin(d.size());
-        forAll(Rin, i)
-        {
-            Rin[i] = 2*model_.spreadRadius(0.5*interior*d[i], DeltaMax_);
-        }
-        tedge = edgeMoments(V, Rin, sCells);
+        tedge = edgeMoments(d, sCells);
     }
 
     tmp<scalarField> tdMap(new scalarField(d));
@@ -641,27 +637,30 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
 
 Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::edgeMoments
 (
-    const scalarField& V,
-    const scalarField& R,
+    const scalarField& d,
     const scalarField& sCells
 ) const
 {
-    List<scalar> Vp(V);
-    List<scalar> Rp(R);
-    distribute(Vp);
-    distribute(Rp);
+    // The radius over which the edge is looked for
+    const scalar interior = model_.interiorRatio();
+    auto edgeRadius = [&](const scalar di)
+    {
+        return 2*model_.spreadRadius(0.5*interior*di, DeltaMax_);
+    };
 
     const scalarField& Vc = mesh_.V();
     const vectorField& cc = mesh_.cellCentres();
 
-    // Per mapped particle: the others' solid weighted by the kernel over
-    // R, and its first moment
+    // Per mapped particle (as located by the last pass): the others'
+    // solid weighted by the kernel over R, and its first moment
     List<vector> moment(nRemote_, Zero);
     List<scalar> solid(nRemote_, Zero);
     forAll(moment, j)
     {
         const labelList& cells = rCells_[j];
         const scalarList& w = rWeights_[j];
+        const scalar Vj = constant::mathematical::pi/6.0*pow3(rD_[j]);
+        const scalar R = edgeRadius(rD_[j]);
         forAll(cells, k)
         {
             const label c = cells[k];
@@ -677,11 +676,11 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::edgeMoments
                 }
             }
 
-            const scalar q2 = magSqr(dx)/sqr(Rp[j]);
+            const scalar q2 = magSqr(dx)/sqr(R);
             if (q2 < 1)
             {
                 // The others' solid fraction: less this particle's share
-                const scalar s = sCells[c] - Vp[j]*w[k]/Vc[c];
+                const scalar s = sCells[c] - Vj*w[k]/Vc[c];
                 const scalar ws = Vc[c]*pow3(1 - q2)*s;
                 moment[j] += ws*dx;
                 solid[j] += ws;
@@ -695,7 +694,7 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::edgeMoments
     scalarField& edge = tedge.ref();
     forAll(edge, i)
     {
-        edge[i] = mag(moment[i])/(R[i]*max(solid[i], VSMALL));
+        edge[i] = mag(moment[i])/(edgeRadius(d[i])*max(solid[i], VSMALL));
     }
     return tedge;
 }

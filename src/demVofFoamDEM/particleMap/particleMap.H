@@ -128,8 +128,10 @@ class particleMap
         labelListList rCells_;
         List<scalarList> rWeights_;
 
-        //- Per mapped particle: its centre (for the neighbours' moment)
+        //- Per mapped particle: its centre and diameter (for the
+        //  neighbours' moment)
         pointField rX_;
+        scalarField rD_;
 
         //- Until normalised: the numbers of spread weights and of the
         //  static split's (then the free cells' shares of the sphere)
@@ -290,13 +292,15 @@ class particleMap
 
         //- Per particle of this rank: how near it is to the edge of a
         //  dense mass, |sum w s (x_c - x_p)|/(R sum w s) over the cells
-        //  within R of it (weights w = V_c K(|x_c - x_p|/R), s the others'
-        //  solid fraction, each cell at its nearest periodic image): 0
-        //  inside a uniform mass, about 0.25 at a plane edge
+        //  within R of it, R twice the spread radius inside the mass of
+        //  a particle of diameter d
+        //  (weights w = V_c K(|x_c - x_p|/R), s the others' solid
+        //  fraction sCells less its own share, each cell at its nearest
+        //  periodic image): 0 inside a uniform mass, about 0.25 at a
+        //  plane edge
         tmp<scalarField> edgeMoments
         (
-            const scalarField& V,
-            const scalarField& R,
+            const scalarField& d,
             const scalarField& sCells
         ) const;
 

@@ -170,13 +170,13 @@ public:
             return packedFraction_;
         }
 
-        //- interiorRatio
+        //- Packed spread inside a dense mass over that at its edge
         virtual scalar interiorRatio() const
         {
             return interiorRatio_;
         }
 
-        //- edgeMoment
+        //- Neighbours' normalised first moment of an edge particle
         virtual scalar edgeMoment() const
         {
             return edgeMoment_;
