@@ -162,7 +162,7 @@ def parcelBed(request, workdir):
 def test_parcel_bed_pressure_drop(parcelBed, fluidBed):
     """Fluidised, a bed of parcels holds its buoyant weight per unit area
     (its grains' weight): the pressure drop over the weight within 3 % of
-    1 and of the real grains' bed's (measured 1.005 and 0.987 for f = 2
+    1 and of the real grains' bed's (measured 1.002 and 1.022 for f = 2
     and 3, 1.006 for the grains; the lattice puts 5 % less solid per unit
     area into the wider column)."""
     f, case = parcelBed
@@ -176,10 +176,11 @@ def test_parcel_bed_pressure_drop(parcelBed, fluidBed):
 
 def test_parcel_minimum_fluidisation_velocity(parcelBed, fluidBed):
     """The parcels' U_mf within 12 % of the real grains' (measured: 0.95,
-    0.90 and 0.85 of Wen-Yu for f = 1, 2, 3: parcels 0.8 and 1.2 cells
-    across, packed, sample their own volume in the void fraction at them,
-    which lowers it and raises the drag; the issue asks for 3 %, which this
-    does not meet).  With the factor ignored in the drag, U_mf would be
+    0.84 and 0.84 of Wen-Yu for f = 1, 2, 3, 0.90 and 0.85 before a
+    parcel's volume was spread over its own radius, issue 42: parcels 0.8
+    and 1.2 cells across, packed, sample their own volume in the void
+    fraction at them, which lowers it and raises the drag; the issue asks
+    for 3 %, which this does not meet).  With the factor ignored in the drag, U_mf would be
     about f^2 times as large (viscous regime, Re_mf 0.8)."""
     f, case = parcelBed
     assert minimum_fluidisation(case) == pytest.approx(

@@ -7,12 +7,12 @@ grains (f = 1) and as parcels of grains of 2 cm / f for f = 3, 10 and 30.
 What the fluid sees of the solid depends on where the particles' volume
 is, which is the same at every f: the particle fraction's largest value
 and the share of the solid mapped outside the block's cells must be those
-of f = 1.  They are not: parcels seen as loose are spread over f times
-their loose radius (docs/METHOD.md, Parcels, Limits), and a mass thinner
-than that radius looks loose (measured 2026-12-25: largest fraction 0.584,
-0.526, 0.073, 0.022; solid outside the block 1.3 %, 34 %, 88 %, 96 %).
-The parcels' tests are expected to fail until issue 42's coupling lands;
-strict, so that the fix shows as a pass to be unmarked.
+of f = 1.  Before a parcel's spread was parted from its sample of the
+fluid (issue 42) they were not: parcels seen as loose were spread over f
+times their loose radius, and a mass thinner than that radius looked
+loose (measured 2026-12-25: largest fraction 0.584, 0.526, 0.073, 0.022;
+solid outside the block 1.3 %, 34 %, 88 %, 96 %).  A spread that scales
+with f again fails the parcels' cases.
 """
 
 import pytest
@@ -68,9 +68,6 @@ def test_grains_block_is_dense(grains):
     assert outside < 0.03
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="issue 42: a parcel's spread grows "
-                   "with its factor")
 @pytest.mark.parametrize("f", [3, 10, 30])
 def test_parcel_block_is_mapped_as_grains(workdir, grains, f):
     """The same block as parcels: the largest fraction within 5 % of the

@@ -43,9 +43,12 @@ Description
     as it is); the drag coefficient per unit volume is the drag law's for
     the real grain diameter, so the parcel receives the drag of its f^3
     grains and its acceleration is a real grain's; the pressure-gradient
-    and added-mass forces are per unit volume already.  A loose parcel
-    spreads over f times the kernel's loose radius ratio (its own wake would
-    else be much of the fluid it samples), a packed one as a grain.  The
+    and added-mass forces are per unit volume already.  A parcel's volume
+    is spread as a particle of its diameter, so that a dense mass of
+    parcels is as dense as one of grains; the fluid it sees and its drag's
+    reaction have the same weights with the loose end f times wider (a
+    loose parcel's own wake would else be much of the fluid it samples),
+    so the exchange stays equal and opposite.  The
     contacts keep the real material's parameters on the parcel diameter
     (Bierwisch et al. 2009; docs/METHOD.md).  f = 1 (the default) is the
     real grains.

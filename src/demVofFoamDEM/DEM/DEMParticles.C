@@ -120,9 +120,10 @@ void Foam::demVof::particleCouplings::DEM::checkParticles() const
 
 void Foam::demVof::particleCouplings::DEM::mapParticles()
 {
-    // A loose parcel spreads with f times a loose grain's radius ratio: its
-    // own wake (f^3 grains' drag in its cells) would else be much of the
-    // fluid it samples; a packed one as a grain (docs/METHOD.md, parcels)
+    // A parcel spreads as a particle of its diameter; a loose one samples
+    // the fluid with f times a loose grain's radius ratio: its own wake
+    // (f^3 grains' drag in its cells) would else be much of the fluid it
+    // samples (docs/METHOD.md, Parcels)
     map_->update(tag_, x_, d_, factor_);
 
     // Particles that nothing of the mesh holds

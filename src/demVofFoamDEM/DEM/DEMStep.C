@@ -502,11 +502,12 @@ void Foam::demVof::particleCouplings::DEM::setExchange
     }
 
     // Spread K V_p (and the explicit reaction of the last step) over the
-    // particles' cells
+    // particles' cells, with the weights of their sample of the fluid
     const scalarField KV(K_*V_);
     reactionApplied_ = gSum(reaction_);
-    Ksl.primitiveFieldRef() = map_->spread(KV);
-    KslUp.primitiveFieldRef() = map_->spread(vectorField(KV*Up_ - reaction_));
+    Ksl.primitiveFieldRef() = map_->spread(KV, true);
+    KslUp.primitiveFieldRef() =
+        map_->spread(vectorField(KV*Up_ - reaction_), true);
     reaction_ = Zero;
     Ksl.correctBoundaryConditions();
     KslUp.correctBoundaryConditions();

@@ -552,6 +552,7 @@ Foam::demVof::particleMap::particleMap
     nRemote_(0),
     staticReach_(0),
     cellReach_(0),
+    sampleApart_(false),
     exchangeTime_(0)
 {
     findImages();
@@ -566,10 +567,12 @@ Foam::demVof::particleMap::particleMap
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
+void Foam::demVof::particleMap::mappingDiameters
 (
     const scalarField& d,
-    const scalarField& spreadScale
+    const scalarField& spreadScale,
+    scalarField& dMap,
+    scalarField& dSample
 ) const
 {
     // The solid fraction of the particles as now located, sampled at each
@@ -613,8 +616,8 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
         tedge = edgeMoments(d, sCells);
     }
 
-    tmp<scalarField> tdMap(new scalarField(d));
-    scalarField& dMap = tdMap.ref();
+    dMap = d;
+    dSample = d;
     forAll(dMap, i)
     {
         const scalar sOthers = max(sAt[i] - own[i], scalar(0));
@@ -628,10 +631,9 @@ Foam::tmp<Foam::scalarField> Foam::demVof::particleMap::mappingDiameters
             packed = interior - (interior - 1)*edge;
         }
 
-        dMap[i] *= packed + (factor*spreadScale[i] - packed)*loose;
+        dMap[i] *= packed + (factor - packed)*loose;
+        dSample[i] *= packed + (factor*spreadScale[i] - packed)*loose;
     }
-
-    return tdMap;
 }
 
 
@@ -709,6 +711,9 @@ void Foam::demVof::particleMap::update
 )
 {
     nLocal_ = tag.size();
+    sampleApart_ = false;
+    sCells_.clear();
+    sWeights_.clear();
 
     const scalar factor = model_.looseRadiusFactor();
     if (factor <= 1)
@@ -717,17 +722,31 @@ void Foam::demVof::particleMap::update
         return;
     }
 
-    // Routed as far as a loose particle reaches; located with the loose
-    // radius (the neighbours within it seen), then each with its own
-    // radius from its neighbours
+    // Routed as far as a loose particle's sample reaches; located with
+    // its own loose radius (the neighbours within it seen), then each
+    // with its own radius from its neighbours.  A parcel's sample of the
+    // fluid is its spread with the loose end scaled by its factor: it is
+    // located first and kept apart (docs/METHOD.md, Parcels)
     const scalarField scale
     (
         spreadScale.size() ? spreadScale : scalarField(d.size(), 1.0)
     );
-    const scalarField dLoose(factor*scale*d);
-    const labelList rtag(route(tag, x, dLoose));
-    locate(rtag, x, d, dLoose);
-    locate(rtag, x, d, mappingDiameters(d, scale));
+    const bool apart = returnReduce(max(scale) > 1, orOp<bool>());
+
+    const labelList rtag(route(tag, x, factor*scale*d));
+    locate(rtag, x, d, factor*d);
+
+    scalarField dMap;
+    scalarField dSample;
+    mappingDiameters(d, scale, dMap, dSample);
+    if (apart)
+    {
+        locate(rtag, x, d, dSample);
+        sCells_.transfer(rCells_);
+        sWeights_.transfer(rWeights_);
+    }
+    locate(rtag, x, d, dMap);
+    sampleApart_ = apart;
 }
 
 

@@ -128,6 +128,13 @@ class particleMap
         labelListList rCells_;
         List<scalarList> rWeights_;
 
+        //- Cells on this rank and normalised weights of each mapped
+        //  particle's sample of the fluid, where it differs from its
+        //  spread (sampleApart_: parcels, whose loose sample is wider)
+        labelListList sCells_;
+        List<scalarList> sWeights_;
+        bool sampleApart_;
+
         //- Per mapped particle: its centre and diameter, as located
         //  (for its own share and the neighbours' moment)
         pointField rX_;
@@ -281,13 +288,17 @@ class particleMap
         );
 
         //- The diameters by which the particles as now located (with the
-        //  loose radius) are spread next: from d (packed) to d
+        //  loose radius) are spread next (dMap): from d (packed) to d
         //  looseRadiusFactor (no other particle around), by the others'
-        //  solid fraction at each
-        tmp<scalarField> mappingDiameters
+        //  solid fraction at each; and those by which the fluid is
+        //  sampled for them (dSample): the same with the loose end
+        //  spreadScale times larger
+        void mappingDiameters
         (
             const scalarField& d,
-            const scalarField& spreadScale
+            const scalarField& spreadScale,
+            scalarField& dMap,
+            scalarField& dSample
         ) const;
 
         //- Per particle of this rank: how near it is to the edge of a
@@ -377,10 +388,12 @@ public:
 
         //- Route and locate this rank's particles (in tag order); stops if
         //  a particle is too large for the void fraction model.  With a
-        //  kernel whose radius adapts to the neighbours, a loose particle's
-        //  radius ratio is spreadScale times the model's loose one (a
-        //  parcel: its coarse-graining factor; empty: 1), a packed one's
-        //  the model's
+        //  kernel whose radius adapts to the neighbours, a particle is
+        //  spread over its own radius, from the model's packed ratio to
+        //  its loose one by the neighbours, and the fluid is sampled for
+        //  it over the same radius with the loose ratio spreadScale times
+        //  the model's (a parcel: its coarse-graining factor, so that its
+        //  own wake is not much of what it samples; empty: 1, the spread)
         void update
         (
             const labelList& tag,
@@ -396,13 +409,20 @@ public:
             return found_;
         }
 
-        //- The weighted average of value(celli) over each particle's cells
-        //  (only the particles' cells are visited)
+        //- Are the fluid's sample and the drag's reaction weighted
+        //  otherwise than the volume (parcels)?
+        bool sampleApart() const
+        {
+            return sampleApart_;
+        }
+
+        //- The weighted average of value(celli) over each particle's
+        //  sample of the fluid (only the particles' cells are visited)
         template<class Type, class CellValue>
         tmp<Field<Type>> averageOf(const CellValue& value) const;
 
         //- The weighted average of a cell field over each particle's
-        //  cells
+        //  sample of the fluid
         template<class Type>
         tmp<Field<Type>> average(const UList<Type>& cellValues) const
         {
@@ -413,9 +433,14 @@ public:
         }
 
         //- Per-particle amounts spread over their cells, per unit cell
-        //  volume
+        //  volume; with ofSample, with the weights of their sample of the
+        //  fluid (the drag's reaction, exactly what average() samples)
         template<class Type>
-        tmp<Field<Type>> spread(const UList<Type>& amounts) const;
+        tmp<Field<Type>> spread
+        (
+            const UList<Type>& amounts,
+            const bool ofSample = false
+        ) const;
 
         //- Time in communication between the ranks so far
         scalar exchangeTime() const

@@ -56,12 +56,16 @@ Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::averageOf
     const CellValue& value
 ) const
 {
+    const bool sample = sampleApart_;
+    const labelListList& allCells = sample ? sCells_ : rCells_;
+    const List<scalarList>& allWeights = sample ? sWeights_ : rWeights_;
+
     tmp<Field<Type>> tavg(new Field<Type>(nRemote_, Zero));
     Field<Type>& avg = tavg.ref();
     forAll(avg, j)
     {
-        const labelList& cells = rCells_[j];
-        const scalarList& w = rWeights_[j];
+        const labelList& cells = allCells[j];
+        const scalarList& w = allWeights[j];
         forAll(cells, k)
         {
             avg[j] += w[k]*value(cells[k]);
@@ -75,19 +79,24 @@ Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::averageOf
 template<class Type>
 Foam::tmp<Foam::Field<Type>> Foam::demVof::particleMap::spread
 (
-    const UList<Type>& amounts
+    const UList<Type>& amounts,
+    const bool ofSample
 ) const
 {
+    const bool sample = sampleApart_ && ofSample;
+    const labelListList& allCells = sample ? sCells_ : rCells_;
+    const List<scalarList>& allWeights = sample ? sWeights_ : rWeights_;
+
     List<Type> remote(amounts);
     distribute(remote);
 
     tmp<Field<Type>> tcells(new Field<Type>(mesh_.nCells(), Zero));
     Field<Type>& cellValues = tcells.ref();
     const scalarField& Vc = mesh_.V();
-    forAll(rCells_, j)
+    forAll(allCells, j)
     {
-        const labelList& cells = rCells_[j];
-        const scalarList& w = rWeights_[j];
+        const labelList& cells = allCells[j];
+        const scalarList& w = allWeights[j];
         forAll(cells, k)
         {
             cellValues[cells[k]] += remote[j]*w[k]/Vc[cells[k]];

@@ -31,10 +31,11 @@ Description
 
     The ratio adapts to the particle's neighbours.  A packed particle (the
     other particles' solid fraction around it, sampled in a first pass
-    over the loose radius, a parcel's scaled by its factor, at least
-    packedFraction) spreads over radiusRatio r, so that the edge of a
-    dense pile stays sharp; a loose one (none around it) over
-    looseRadiusRatio r, linearly in between.  With interiorRatio above 1
+    over the loose radius, at least packedFraction) spreads over
+    radiusRatio r, so that the edge of a dense pile stays sharp; a loose
+    one (none around it) over looseRadiusRatio r, linearly in between.  A
+    parcel of factor f samples the fluid and gives back its drag with the
+    loose end f times wider (particleMap: its own wake).  With interiorRatio above 1
     a packed particle inside a dense mass spreads over interiorRatio times
     its packed radius, one at the mass's edge over the packed radius: the
     edge is found from the first moment of the others' solid fraction s
