@@ -33,10 +33,13 @@ def rz_exponent(Re):
     return 2.39
 
 
-def run_suspension(workdir, f=1):
+def run_suspension(workdir, f=1, L=L, cell=L[0] / 5, name=None, demScale=1):
     """The suspension of real grains (f = 1) or of parcels of f^3 grains
-    (diameter f D, the same solid fraction)."""
+    (diameter f D, the same solid fraction) in a column L on cubic cells;
+    the DEM step and skin demScale times the grains' (the contact time
+    grows with the parcel)."""
     r = 0.5 * f * D
+    N = tuple(int(round(length / cell)) for length in L)
     particles = (
         "region fill block 0 %g 0 %g %g %g units box\n"
         "fix pts all particletemplate/sphere 15485863 atom_type 1 "
@@ -47,13 +50,15 @@ def run_suspension(workdir, f=1):
         "region fill ntry_mc 10000"
         % (L[0], L[1], r, L[2] - r, RHO_P, r, PHI))
     case = dem.dem_box(
-        workdir, "hindered_f%d" % f, L, (5, 5, 30), particles,
+        workdir, name or "hindered_f%d" % f, L, N, particles,
         template="fluidBed",
         INLET="fixedValue; value uniform (0 0 0)", ENDTIME=0.25,
-        MAXDELTAT=5e-4, WRITEINTERVAL=0.025, YOUNG=5e6, DEMDT=5e-6,
-        SKIN=1e-4, FRICTION=0.3, VOIDFRACTION="kernel",
+        MAXDELTAT=5e-4, WRITEINTERVAL=0.025, YOUNG=5e6,
+        DEMDT=5e-6 * demScale, SKIN=1e-4 * demScale,
+        FRICTION=0.3, VOIDFRACTION="kernel",
         INTEGRATOR="fix integr all nve/sphere",
-        PROBEX=0.005, PROBEY=0.005, PROBEZ0=0.001, PROBEZ1=0.059)
+        PROBEX=L[0] / 2, PROBEY=L[1] / 2, PROBEZ0=0.001,
+        PROBEZ1=L[2] - 0.001)
     # Insert the grains with a first DEM step, before the coupling starts
     text = (case.path / "DEM" / "in.liggghts").read_text()
     (case.path / "DEM" / "in.liggghts").write_text(
@@ -76,7 +81,7 @@ def suspensions(workdir):
     return {f: run_suspension(workdir, f) for f in FACTORS}
 
 
-def hindered(case, f):
+def hindered(case, f, L=L):
     """Mean settling velocity of the grains in the middle third of the
     column over 0.1-0.25 s, the mean solid fraction there, and the
     Richardson-Zaki velocity u_t eps^n of the real grains at it."""
@@ -130,3 +135,31 @@ def test_suspension_drag_balance(suspensions, f):
     """Every coupling, the drag on the grains and its reaction on the fluid
     cancel to round-off (1e-12 relative)."""
     assert np.max(dem.coupling_balance(suspensions[f])) < 1e-12
+
+
+# Parcels of tens of grains across (issue 42): 90 parcels of f = 10 on
+# 2.5 mm cells, of f = 30 on 7.5 mm cells (and 2535 of f = 10 there:
+# slow), in columns 10 x 10 x 40 cells.  Before a parcel's volume was
+# spread over its own radius (docs/METHOD.md, Parcels) they settled 1.048,
+# 1.099 and 0.965 of Richardson-Zaki (the grains' 0.991): 5.8 %, 10.9 %
+# and 2.6 % off; measured since, 1.008, 1.006 and 0.973.
+@pytest.fixture(scope="module", params=[
+    pytest.param((10, 0.0025), id="f10"),
+    pytest.param((30, 0.0075), id="f30"),
+    pytest.param((10, 0.0075), id="f10wide", marks=pytest.mark.slow)])
+def largeParcels(request, workdir):
+    f, cell = request.param
+    Lw = (10 * cell, 10 * cell, 40 * cell)
+    return f, Lw, run_suspension(workdir, f, Lw, cell,
+                                 "hindered_f%d_c%g" % (f, cell), f)
+
+
+def test_large_parcels_settle_as_grains(suspensions, largeParcels):
+    """Parcels of 1000 and 27 000 grains settle as the grains do: their
+    velocity over Richardson-Zaki's at their own solid fraction within 3 %
+    of the real grains' (the issue's criterion)."""
+    f, Lw, case = largeParcels
+    v1, phi1, rz1 = hindered(suspensions[1], 1)
+    v, phi, rz = hindered(case, f, Lw)
+    assert phi == pytest.approx(PHI, rel=0.1)
+    assert v / rz == pytest.approx(v1 / rz1, rel=0.03)
