@@ -24,13 +24,14 @@ Description
       -# LIGGGHTS advances the DEM steps that span the CFD time since the
          last coupling (the CFD time step is kept a multiple of the DEM's);
       -# each rank reads the particles it owns in LIGGGHTS and sends each
-         to the ranks whose part of the mesh its volume can reach (a sparse
-         exchange, no all-to-all gather);
+         to the ranks whose part of the mesh its weights can reach (a
+         sparse exchange, no all-to-all gather);
       -# the void fraction model maps them to the particle solid fraction;
          the weights of each particle's cells are kept;
       -# from the fluid at the start of the step, averaged with those
-         weights, the drag law gives K per particle; the fluid gets
-         Ksl (U_p - U) spread with the same weights (implicit Ksl);
+         weights (a parcel's: its sample's, below), the drag law gives K
+         per particle; the fluid gets Ksl (U_p - U) spread with the same
+         weights (implicit Ksl);
       -# after the fluid solve, the force on each particle is
          V_p K (U_f - U_p) (U_f the weighted average of the new fluid
          velocity) plus -V_p grad(p) and the other forces, handed to

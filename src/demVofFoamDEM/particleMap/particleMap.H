@@ -18,7 +18,7 @@ Description
     cells.
 
     update() sends each particle to the ranks whose part of the mesh its
-    volume can reach, with its periodic images (a sparse exchange, no
+    weights can reach, with its periodic images (a sparse exchange, no
     all-to-all gather); there the void fraction model gives the weights of
     its cells, which are normalised over all ranks.  A particle whose
     centre no rank holds is outside the mesh: found() is 0 for it and it
@@ -33,12 +33,17 @@ Description
     hold and the model spreads the rest over the cells without
     (particleMapStatic.C, docs/METHOD.md).
 
-    The pair average() / spread() carries values between cells and
-    particles with the same weights: the weighted average of a cell field
-    over each particle's cells (summed over the ranks), and a
-    per-particle amount spread over its cells per unit cell volume.  A
-    particle's amount spread over the mesh is therefore exactly what the
-    particle has: what the fluid receives, the particles lose.
+    A particle has two sets of weights: its volume's, and those of its
+    sample of the fluid and of its drag's reaction.  They are one set for
+    grains; a parcel (spreadScale above 1) samples with the loose end
+    spreadScale times wider.  The pair average() / spread(amounts, true)
+    carries values between cells and particles with the sample's weights:
+    the weighted average of a cell field over each particle's cells
+    (summed over the ranks), and a per-particle amount spread over its
+    cells per unit cell volume.  A particle's amount spread over the mesh
+    is therefore exactly what the particle has: what the fluid receives,
+    the particles lose.  spread(amounts) spreads with the volume's
+    weights (the particle solid fraction).
 
 SourceFiles
     particleMap.C

@@ -28,7 +28,9 @@ Description
     across it.  The same weights average the fluid velocity,
     void fraction, density, viscosity and pressure gradient seen by the
     particle, and spread its drag over the cells, so the fluid receives
-    exactly the opposite of the drag on the particles.
+    exactly the opposite of the drag on the particles (a parcel's sample
+    and drag have weights of their own, with the loose end f times wider:
+    particleMap).
 
     Models: centre (all at the centre), divided (the sphere itself cut
     into 29 equal parts), kernel (the volume spread smoothly over the
