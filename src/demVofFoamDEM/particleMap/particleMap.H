@@ -414,13 +414,6 @@ public:
             return found_;
         }
 
-        //- Are the fluid's sample and the drag's reaction weighted
-        //  otherwise than the volume (parcels)?
-        bool sampleApart() const
-        {
-            return sampleApart_;
-        }
-
         //- The weighted average of value(celli) over each particle's
         //  sample of the fluid (only the particles' cells are visited)
         template<class Type, class CellValue>

@@ -35,9 +35,10 @@ Description
     radiusRatio r, so that the edge of a dense pile stays sharp; a loose
     one (none around it) over looseRadiusRatio r, linearly in between.  A
     parcel of factor f samples the fluid and gives back its drag with the
-    loose end f times wider (particleMap: its own wake).  With interiorRatio above 1
-    a packed particle inside a dense mass spreads over interiorRatio times
-    its packed radius, one at the mass's edge over the packed radius: the
+    loose end f times wider (particleMap: its own wake).  With
+    interiorRatio above 1 a packed particle inside a dense mass spreads
+    over interiorRatio times its packed radius, one at the mass's edge
+    over the packed radius: the
     edge is found from the first moment of the others' solid fraction s
     within twice the interior radius, m = |sum_c w_c s_c (x_c - x_p)| /
     (2 R_in sum_c w_c s_c), w_c = V_c K(|x_c - x_p|/(2 R_in)) (0 inside a
