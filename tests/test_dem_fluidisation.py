@@ -19,6 +19,8 @@ cells, spread wider inside the bed than at its edges (the kernel's
 `interiorRatio`), the pressure gradient is Ergun's within 5 %.
 """
 
+import re
+
 import numpy as np
 import pytest
 
@@ -36,13 +38,15 @@ U_MAX = 3.5 * U_MF
 
 def run_bed(workdir, f=1, width=L[0], cell=0.0025, top=0.026, height=L[2],
             ramp=(T_SETTLE, T_RAMP, U_MAX, T_END),
-            probes=(0.5 * DISTRIBUTOR, 0.045), kernel="", name=None):
+            probes=(0.5 * DISTRIBUTOR, 0.045), kernel="", name=None,
+            planes=False):
     """The bed of real grains (f = 1) or of parcels of f^3 grains (diameter
     f D on a lattice f times as wide) filling 6 mm to `top`, in a column
     `width` wide and `height` high, cells `cell` across (2.5 mm high); the
     inflow from 0 at ramp[0] to ramp[2] at ramp[1], run to ramp[3]; the
-    pressure probed at the heights `probes`; `kernel`: settings of the
-    kernel void fraction."""
+    pressure probed at the heights `probes` (with `planes`, at every
+    cell's centre across at each height: plane_drop); `kernel`: settings
+    of the kernel void fraction."""
     n = int(round(width / cell))
     particles = (
         "lattice sc %g origin 0.5 0.5 0.5\n"
@@ -62,6 +66,16 @@ def run_bed(workdir, f=1, width=L[0], cell=0.0025, top=0.026, height=L[2],
         PROBEX=0.5 * width, PROBEY=0.5 * width, PROBEZ0=probes[0],
         PROBEZ1=probes[1],
         VOIDFRACTION="kernel" + ("; " + kernel if kernel else ""))
+    if planes:
+        centres = (np.arange(n) + 0.5) * cell
+        grid = " ".join("(%g %g %g)" % (x, y, z) for z in probes
+                        for y in centres for x in centres)
+        control = case.path / "system" / "controlDict"
+        text = control.read_text()
+        text, k = re.subn(r"probeLocations\s*\(.*\);",
+                          "probeLocations (%s);" % grid, text)
+        assert k == 1, "no probeLocations in %s" % control
+        control.write_text(text)
     # The DEM floor is the distributor, above the inlet
     text = (case.path / "DEM" / "in.liggghts").read_text()
     text = text.replace("primitive type 1 zplane 0.0",
@@ -96,6 +110,16 @@ def series(case, bin=0.025):
     dpb = np.array([dp[idx == i].mean() for i in np.unique(idx)])
     U = np.interp(tb, [0, T_SETTLE, T_RAMP, T_END], [0, 0, U_MAX, U_MAX])
     return tb, U, dpb
+
+
+def plane_drop(case):
+    """Times and the pressure drop between the two heights of a run with
+    `planes`, each the mean over its plane's cells."""
+    data = foam.read_dat(case.path / "postProcessing" / "bedPressure" / "0"
+                         / "p_rgh")
+    half = (data.shape[1] - 1) // 2
+    return data[:, 0], (data[:, 1:1 + half].mean(axis=1)
+                        - data[:, 1 + half:].mean(axis=1))
 
 
 def buoyant_weight(case, f=1, width=L[0]):
@@ -189,16 +213,22 @@ def test_parcel_minimum_fluidisation_velocity(parcelBed, fluidBed):
 
 # A packed bed of parcels of 1.2 cells, deep enough to have an inside (432
 # parcels of f = 3, 6 mm to 46 mm, settled 5-31 mm): the pressure gradient
-# between 12 and 22 mm, where the inflow rises to 0.6 U_mf, against Ergun's
-# at the solid fraction there (the spheres' exact volume between those
-# heights).  A packed parcel spread over its diameter samples its own
-# volume: the gradient is 1.22 x Ergun's with the default spread (real
-# grains in a 1 cm column, 39 mm deep: 0.96).  Spread over 1.5 d inside
-# the bed and d at its edges (`interiorRatio 1.5`), 1.04 (docs/METHOD.md).
-# It is the kernel's option, not its default: on the shallow bed above the
-# parcels of f = 3 then hold only 0.93 of their weight.
+# between the cell layers centred at 11.25 and 21.25 mm, where the inflow
+# rises to 0.6 U_mf, against Ergun's at the solid fraction there (the
+# spheres' exact volume between those heights).  The pressure is each
+# layer's mean over its 64 cells: at single cells (the probes before) the
+# same runs gave 1.09 for the default spread and 1.04 for the option below,
+# the layers' means 1.20 and 0.95, real grains in a 1 cm column 0.98
+# (2026-12-25; docs/METHOD.md).  Spread over d, packed parcels of 1.2
+# cells make a void fraction that varies from cell to cell (0.35-0.39
+# between layers), and the fluid's gradient follows the drag over the void
+# fraction cell by cell, larger where it is low.  Spread over 1.5 d inside
+# the bed and d at its edges (`interiorRatio 1.5`), the layers' void
+# fractions are within 0.37 +- 0.01.  It is the kernel's option, not its
+# default: on the shallow bed above the parcels of f = 3 then hold only
+# 0.93 of their weight.
 DEEP_SETTLE, DEEP_RAMP = 0.9, 1.2
-DEEP_PROBES = (0.012, 0.022)
+DEEP_PROBES = (0.01125, 0.02125)
 
 
 @pytest.fixture(scope="module")
@@ -207,17 +237,16 @@ def deepParcelBed(workdir):
                    height=0.06, ramp=(DEEP_SETTLE, DEEP_RAMP, 0.6 * U_MF,
                                       DEEP_RAMP),
                    probes=DEEP_PROBES, kernel="interiorRatio 1.5",
-                   name="deepParcelBed")
+                   name="deepParcelBed", planes=True)
 
 
 def test_packed_parcel_bed_interior_is_ergun(deepParcelBed):
     """Inside the packed bed of parcels the pressure gradient is Ergun's at
     its solid fraction within 5 % (least squares over the ramp from 0.1 to
-    0.6 U_mf, where the bed does not move)."""
+    0.6 U_mf, where the bed does not move; measured 0.95)."""
     case = deepParcelBed
-    data = foam.read_dat(case.path / "postProcessing" / "bedPressure" / "0"
-                         / "p_rgh")
-    t, grad = data[:, 0], (data[:, 1] - data[:, 2]) / np.diff(DEEP_PROBES)
+    t, dp = plane_drop(case)
+    grad = dp / np.diff(DEEP_PROBES)
     U = np.interp(t, [DEEP_SETTLE, DEEP_RAMP], [0, 0.6 * U_MF])
     z0, z1 = DEEP_PROBES
     p = [p for tt, p in dem.particle_series(case)
