@@ -60,14 +60,20 @@ def slab_spacing(width, d):
     return gap, gap * math.sqrt(3) / 2, ny, width / ny
 
 
-def slab_lattice(width, d, depth, nrow, nalong, offset=0.0, scale=1.0):
+def slab_lattice(width, d, depth, nrow, nalong, offset=0.0, scale=1.0,
+                 spacing=None):
     """Centres of a slab of particles on a slope rising to the left at 45
     degrees, x + z = depth (the still water level meets it at x = 0): nrow
     staggered rows off the slope, nalong particles along it behind the
     slab's front face, which is normal to the slope and `offset` up it
     from the shoreline, slab_spacing's ny across the slice; the centres at
-    `scale` times these lengths."""
+    `scale` times these lengths.  `spacing`: (gap, row) along the slope
+    and between the rows instead of slab_spacing's (no closer)."""
     gap, row, ny, dy = slab_spacing(width, d)
+    if spacing is not None:
+        assert spacing[0] >= gap * (1 - 1e-9) and \
+            spacing[1] >= row * (1 - 1e-9), "a spacing closer than touching"
+        gap, row = spacing
     t = (1 / math.sqrt(2), -1 / math.sqrt(2))       # down the slope (x, z)
     n = (1 / math.sqrt(2), 1 / math.sqrt(2))        # out of it
     points = []

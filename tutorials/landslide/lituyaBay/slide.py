@@ -28,6 +28,7 @@ velocity).
 
 Usage:
   slide.py --dir DEM --width 0.06 --diameter 0.02 [--scale 1]
+           [--reference 0.02]
 """
 
 import argparse
@@ -51,28 +52,55 @@ POROSITY = 0.39                 # of the flume's slide
 X_LEFT, X_RIGHT, Z_TOP = -1.0, 3.1, 1.3     # the mesh's extent
 
 
-def slide_particles(width, d, scale=1.0):
+def slide_particles(width, d, scale=1.0, reference=None):
     """Centres of the slide's particles: a slab THICKNESS thick on the
     slope (x + z = H), its front face through the shoreline normal to the
     slope, as long as gives MASS at the bulk density of the lattice
     (width and d in laboratory metres); the centres at `scale` times the
-    laboratory's lengths."""
+    laboratory's lengths.  With a `reference` diameter: the slab of
+    those particles' extent and mass (its rows' thickness, its length),
+    filled with particles of d on a lattice spread to fill it (the same
+    slide in particles of another size)."""
     gap, row, ny, dy = slab_spacing(width, d)
-    nrow = max(1, int((THICKNESS - d) / row + 1e-9) + 1)
-    # Mass per unit width and length of slope: nrow rows of particles
-    # every `gap` along the slope, ny across
-    perLength = nrow * ny * RHO_GRAIN * math.pi / 6 * d**3 / (gap * width)
-    nxi = int(round(MASS / (perLength * gap)))
-    points = slab_lattice(width, d, H, nrow, nxi, scale=scale)
+    if reference is None or reference == d:
+        nrow = max(1, int((THICKNESS - d) / row + 1e-9) + 1)
+        # Mass per unit width and length of slope: nrow rows of particles
+        # every `gap` along the slope, ny across
+        perLength = (nrow * ny * RHO_GRAIN * math.pi / 6 * d**3
+                     / (gap * width))
+        nxi = int(round(MASS / (perLength * gap)))
+        points = slab_lattice(width, d, H, nrow, nxi, scale=scale)
+    else:
+        ref, info = slide_particles(width, reference)
+        # The reference's extent: from the slope to its top row's top,
+        # from the front to its staggered rows' back
+        gap0, row0 = slab_spacing(width, reference)[:2]
+        thick = 1.01 * reference + (info["rows"] - 1) * row0
+        length = (info["along"] + (0.5 if info["rows"] > 1 else 0)) * gap0
+        nrow = max(1, int((thick - 1.01 * d) / row + 1e-9) + 1)
+        n = info["mass"] * width / (RHO_GRAIN * math.pi / 6 * d**3)
+        nxi = int(round(n / (nrow * ny)))
+        stagger = 0.5 if nrow > 1 else 0
+        spacing = (length / (nxi + stagger),
+                   (thick - 1.01 * d) / (nrow - 1) if nrow > 1 else row)
+        gap = spacing[0]
+        if gap < 1.02 * d * (1 - 1e-9):
+            sys.exit("slide.py: %d x %d particles of %g m across the slice "
+                     "and normal to the slope cannot hold the mass of the "
+                     "slab of %g m particles in its length: choose a "
+                     "diameter that divides the width %g m"
+                     % (ny, nrow, d, reference, width))
+        points = slab_lattice(width, d, H, nrow, nxi, scale=scale,
+                              spacing=spacing)
     mass = len(points) * RHO_GRAIN * math.pi / 6 * d**3 / width
     return points, dict(rows=nrow, across=ny, along=nxi, length=nxi * gap,
                         mass=mass)
 
 
-def write(out, width, d, scale=1.0):
+def write(out, width, d, scale=1.0, reference=None):
     """The files, at `scale` times the laboratory's lengths (width and d
-    in laboratory metres); geometry.txt in laboratory units, with the
-    scale."""
+    in laboratory metres; `reference`: slide_particles'); geometry.txt in
+    laboratory units, with the scale."""
     out = Path(out)
     y0, y1 = -0.5 * width, 1.5 * width
     toe_left = H                        # the slide slope meets the floor
@@ -91,7 +119,7 @@ def write(out, width, d, scale=1.0):
     quads = [tuple(tuple(scale * c for c in p) for p in q) for q in quads]
     stl(out / "walls.stl", "walls", quads)
 
-    points, info = slide_particles(width, d, scale)
+    points, info = slide_particles(width, d, scale, reference)
     lines = ["# slide.py: %d particles of %g m" % (len(points), scale * d)]
     lines += ["create_atoms 1 single %.9g %.9g %.9g units box" % p
               for p in points]
@@ -128,8 +156,11 @@ def main():
     p.add_argument("--width", type=float, required=True)
     p.add_argument("--diameter", type=float, required=True)
     p.add_argument("--scale", type=float, default=1.0)
+    p.add_argument("--reference", type=float, default=None,
+                   help="the slab of particles of this diameter [m], "
+                   "filled with those of --diameter")
     a = p.parse_args()
-    write(a.dir, a.width, a.diameter, a.scale)
+    write(a.dir, a.width, a.diameter, a.scale, a.reference)
 
 
 if __name__ == "__main__":
