@@ -47,6 +47,9 @@ Description
 
 SourceFiles
     particleMap.C
+    particleMapRoute.C
+    particleMapLocate.C
+    particleMapRadius.C
     particleMapStatic.C
     particleMapTemplates.C
 
