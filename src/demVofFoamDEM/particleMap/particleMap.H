@@ -272,6 +272,24 @@ class particleMap
                 DynamicList<scalar>& weights
             ) const;
 
+            //- The scales of a particle's weights at static solid: its
+            //  spread's, its static cells', its free cells' shares (in
+            //  that order); false if it has nowhere to go
+            static bool splitScales
+            (
+                const scalar spreadFree,
+                const vector& sums,
+                FixedList<scalar, 3>& scales
+            );
+
+            //- Mapped particle j's weights times their part's scale, the
+            //  free cells' shares merged into the spread's
+            void scaleWeights
+            (
+                const label j,
+                const FixedList<scalar, 3>& scales
+            );
+
             //- Normalise the weights of mapped particle j, whose spread
             //  weights sum to spreadFree over the ranks and whose split
             //  at the static solid sums to sums (the sphere's share in

@@ -428,37 +428,16 @@ Foam::scalar Foam::demVof::particleMap::removeStatic
 }
 
 
-bool Foam::demVof::particleMap::splitWeights
+bool Foam::demVof::particleMap::splitScales
 (
-    const label j,
     const scalar spreadFree,
-    const vector& sums
+    const vector& sums,
+    FixedList<scalar, 3>& scales
 )
 {
-    labelList& cells = rCells_[j];
-    scalarList& w = rWeights_[j];
-    const label nSpread = nParts_[j].first();
-    const label nFirst = nSpread + nParts_[j].second();
-
     const scalar inStatic = min(sums.x(), scalar(1));
     const scalar kernelCut = sums.y();
     const scalar freeGeom = sums.z();
-
-    if (inStatic <= 0 && kernelCut <= 0)
-    {
-        // No static solid at the particle: the spread alone, as always
-        if (spreadFree <= 0)
-        {
-            return false;
-        }
-        cells.setSize(nSpread);
-        w.setSize(nSpread);
-        for (scalar& wk : w)
-        {
-            wk /= spreadFree;
-        }
-        return true;
-    }
 
     // The cells with static solid take the sphere's share of them; the
     // others what the spread gives them, and what the spread put into
@@ -470,7 +449,12 @@ bool Foam::demVof::particleMap::splitWeights
     const scalar kFree = (kTotal > 0 ? spreadFree/kTotal : 0);
     const scalar missing = freePart - kFree;
 
-    scalar sSpread = 0, sStatic = 1, sFree = 0;
+    scalar& sSpread = scales[0];
+    scalar& sStatic = scales[1];
+    scalar& sFree = scales[2];
+    sSpread = 0;
+    sStatic = 1;
+    sFree = 0;
     if (missing < 0)
     {
         sSpread = freePart/spreadFree;
@@ -492,14 +476,27 @@ bool Foam::demVof::particleMap::splitWeights
     {
         return false;
     }
+    return true;
+}
+
+
+void Foam::demVof::particleMap::scaleWeights
+(
+    const label j,
+    const FixedList<scalar, 3>& scales
+)
+{
+    labelList& cells = rCells_[j];
+    scalarList& w = rWeights_[j];
+    const label nSpread = nParts_[j].first();
+    const label nFirst = nSpread + nParts_[j].second();
 
     // Scaled; the free cells' shares added to their spread weights
     DynamicList<label> c(cells.size());
     DynamicList<scalar> f(cells.size());
     forAll(cells, k)
     {
-        const scalar s =
-            (k < nSpread ? sSpread : (k < nFirst ? sStatic : sFree));
+        const scalar s = scales[k < nSpread ? 0 : (k < nFirst ? 1 : 2)];
         const scalar wk = s*w[k];
         if (!(wk > 0))
         {
@@ -517,6 +514,39 @@ bool Foam::demVof::particleMap::splitWeights
     }
     cells.transfer(c);
     w.transfer(f);
+}
+
+
+bool Foam::demVof::particleMap::splitWeights
+(
+    const label j,
+    const scalar spreadFree,
+    const vector& sums
+)
+{
+    if (min(sums.x(), scalar(1)) <= 0 && sums.y() <= 0)
+    {
+        // No static solid at the particle: the spread alone, as always
+        if (spreadFree <= 0)
+        {
+            return false;
+        }
+        const label nSpread = nParts_[j].first();
+        rCells_[j].setSize(nSpread);
+        rWeights_[j].setSize(nSpread);
+        for (scalar& wk : rWeights_[j])
+        {
+            wk /= spreadFree;
+        }
+        return true;
+    }
+
+    FixedList<scalar, 3> scales;
+    if (!splitScales(spreadFree, sums, scales))
+    {
+        return false;
+    }
+    scaleWeights(j, scales);
     return true;
 }
 
