@@ -56,7 +56,9 @@ def test_paraview_reads_fields_and_grains(watts):
 def test_paraview_script_picture(watts):
     """The tutorial's paraview.py renders the surface, the slope and the
     grains coloured by speed: the picture is not blank (drawn pixels and
-    many colours: shading and the colour map)."""
+    many colours: shading and the colour map), and what it shows spans
+    over three quarters of its width or height (the camera fitted to the
+    focus box: 0.78; 0.68 with its bounding sphere fitted instead)."""
     png = watts.path / "paraview.png"
     if png.exists():
         png.unlink()
@@ -66,6 +68,7 @@ def test_paraview_script_picture(watts):
     assert shown["time"] == pytest.approx(0.5)
     drawn, colours = pvtools.picture_stats(png)
     assert drawn > 0.02 and colours > 100, (drawn, colours)
+    assert max(pvtools.picture_extent(png)) > 0.75
 
 
 def test_broken_particle_series_is_seen(watts, workdir):

@@ -50,9 +50,12 @@ def test_figures_written(case):
 def test_paraview_picture(case):
     """The tutorial's paraview.py (ParaView's pvpython, off-screen) draws
     the case at its last time in a picture that is not blank
-    (doc/paraview.png is one)."""
+    (doc/paraview.png is one), the tank filling the picture's height (the
+    camera fitted to the focus box: 0.95; 0.47 with its bounding sphere
+    fitted instead)."""
     log = pvtools.pvpython(case, case.path / "paraview.py")
     shown = pvtools.last_json(log, "paraview: ")
     assert shown["particleFraction"]
     drawn, colours = pvtools.picture_stats(case.path / "paraview.png")
     assert drawn > 0.02 and colours > 100, (drawn, colours)
+    assert max(pvtools.picture_extent(case.path / "paraview.png")) > 0.9

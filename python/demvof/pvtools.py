@@ -73,6 +73,22 @@ def last_json(log, prefix=""):
     return json.loads(lines[-1])
 
 
+def picture_extent(png):
+    """(width, height) of the box of a PNG's drawn pixels (not the white
+    background), as fractions of the picture's."""
+    import matplotlib.image
+    img = matplotlib.image.imread(str(png))[..., :3]
+    if img.dtype != np.uint8:
+        img = np.round(img * 255).astype(np.uint8)
+    drawn = np.any(img < 245, axis=-1)
+    rows, cols = np.nonzero(drawn.any(axis=1))[0], np.nonzero(
+        drawn.any(axis=0))[0]
+    if not len(rows):
+        return 0.0, 0.0
+    return ((cols[-1] - cols[0] + 1) / drawn.shape[1],
+            (rows[-1] - rows[0] + 1) / drawn.shape[0])
+
+
 def picture_stats(png):
     """(fraction of pixels that are not the white background, number of
     distinct colours) of a PNG."""

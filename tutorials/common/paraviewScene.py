@@ -44,6 +44,49 @@ def fluid(case_dir, arrays=("alpha.water", "U", "p_rgh", "solidFraction",
     return reader
 
 
+HALF_ANGLE = 15.0      # degrees: half the view's (vertical) angle
+
+
+def _unit(v):
+    n = sum(c * c for c in v)**0.5
+    return [c / n for c in v]
+
+
+def _cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0]]
+
+
+def camera_distance(box, direction, view_up=(0, 0, 1), size=(1400, 600),
+                    margin=1.05):
+    """The distance from the box's centre along -direction at which the box
+    (xmin, xmax, ymin, ymax, zmin, zmax) just fills the picture of `size`
+    pixels (its height or its width, whichever binds), seen with the view
+    angle 2 HALF_ANGLE: its corners projected on the picture's axes, the
+    nearest corner's depth added (perspective)."""
+    import math
+    d = _unit(direction)
+    right = _unit(_cross(d, view_up))
+    up = _cross(right, d)
+    centre = [0.5 * (box[2 * k] + box[2 * k + 1]) for k in range(3)]
+    corners = [[box[2 * k + ((i >> k) & 1)] - centre[k] for k in range(3)]
+               for i in range(8)]
+    dot = (lambda a, b: sum(x * y for x, y in zip(a, b)))
+    half_h = max(abs(dot(c, up)) for c in corners)
+    half_w = max(abs(dot(c, right)) for c in corners)
+    depth = max(-dot(c, d) for c in corners)
+    half = margin * max(half_h, half_w * size[1] / size[0])
+    return half / math.tan(math.radians(HALF_ANGLE)) + depth
+
+
+def main(argv, case_dir=".", **kwargs):
+    """A tutorial's paraview.py: `[time] [picture.png]` from argv (options,
+    the words starting with "-", left out), the rest as scene()'s."""
+    args = [a for a in argv[1:] if not a.startswith("-")]
+    return scene(case_dir, time=float(args[0]) if args else None,
+                 out=args[1] if len(args) > 1 else "paraview.png", **kwargs)
+
+
 def scene(case_dir=".", time=None, out="paraview.png", size=(1400, 600),
           view_up=(0, 0, 1), direction=(0, 1, 0), focus=None, solid=True,
           fill=False):
@@ -114,20 +157,16 @@ def scene(case_dir=".", time=None, out="paraview.png", size=(1400, 600),
     pv.Render(view)
 
     # The camera: towards the focus box's centre along direction, far
-    # enough for its bounding sphere to fill the height of the picture
+    # enough for the box to fill the picture's height or its width
     if not focus:
-        b = reader.GetDataInformation().GetBounds()
-        focus = b
+        focus = reader.GetDataInformation().GetBounds()
     centre = [0.5 * (focus[2 * k] + focus[2 * k + 1]) for k in range(3)]
-    radius = 0.5 * sum((focus[2 * k + 1] - focus[2 * k])**2
-                       for k in range(3))**0.5
-    norm = sum(d * d for d in direction)**0.5
-    dist = 1.05 * radius / 0.2588      # sin(15 deg): half the view angle
     view.CameraFocalPoint = centre
-    view.CameraPosition = [c - dist * d / norm
-                           for c, d in zip(centre, direction)]
+    view.CameraPosition = [c - camera_distance(focus, direction, view_up,
+                                               size) * d
+                           for c, d in zip(centre, _unit(direction))]
     view.CameraViewUp = list(view_up)
-    view.CameraViewAngle = 30
+    view.CameraViewAngle = 2 * HALF_ANGLE
     pv.Render(view)
     pv.SaveScreenshot(out, view, ImageResolution=list(size))
     shown["picture"] = out

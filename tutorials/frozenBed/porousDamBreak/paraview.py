@@ -22,9 +22,6 @@ sys.path.insert(0, os.path.join(os.environ.get(
 
 import paraviewScene  # noqa: E402
 
-args = [a for a in sys.argv[1:] if not a.startswith("-")]
-paraviewScene.scene(
-    ".", time=float(args[0]) if args else None,
-    out=args[1] if len(args) > 1 else "paraview.png",
-    direction=(0, 1, 0), fill=True,
+paraviewScene.main(
+    sys.argv, direction=(0, 1, 0), fill=True,
     focus=(0, 1, 0, 0.01, 0, 0.6))

@@ -22,8 +22,5 @@ sys.path.insert(0, os.path.join(os.environ.get(
 
 import paraviewScene  # noqa: E402
 
-args = [a for a in sys.argv[1:] if not a.startswith("-")]
-paraviewScene.scene(
-    ".", time=float(args[0]) if args else None,
-    out=args[1] if len(args) > 1 else "paraview.png",
-    direction=(0.6, 0.8, -0.5))
+paraviewScene.main(
+    sys.argv, direction=(0.6, 0.8, -0.5))

@@ -24,11 +24,12 @@ import paraviewScene  # noqa: E402
 
 # The slides are in runs/below, runs/at and runs/above: the one given with
 # -run NAME, else "at"
+argv = list(sys.argv)
 run = "at"
-if "-run" in sys.argv[:-1]:
-    run = sys.argv[sys.argv.index("-run") + 1]
-args = [a for a in sys.argv[1:] if not a.startswith("-") and a != run]
-paraviewScene.scene(
-    os.path.join("runs", run), time=float(args[0]) if args else None,
-    out=args[1] if len(args) > 1 else "paraview.png",
+if "-run" in argv[:-1]:
+    i = argv.index("-run")
+    run = argv[i + 1]
+    del argv[i:i + 2]
+paraviewScene.main(
+    argv, os.path.join("runs", run),
     direction=(0.3, 1, -0.45), focus=(0, 1.0, 0, 0.101, 0, 0.3))

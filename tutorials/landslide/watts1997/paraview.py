@@ -22,9 +22,6 @@ sys.path.insert(0, os.path.join(os.environ.get(
 
 import paraviewScene  # noqa: E402
 
-args = [a for a in sys.argv[1:] if not a.startswith("-")]
-paraviewScene.scene(
-    ".", time=float(args[0]) if args else None,
-    out=args[1] if len(args) > 1 else "paraview.png",
-    direction=(0.3, 1, -0.45),
+paraviewScene.main(
+    sys.argv, direction=(0.3, 1, -0.45),
     focus=(0, 0.9, 0, 0.101, 0, 0.5))
