@@ -58,7 +58,7 @@ def test_paraview_script_picture(watts):
     grains coloured by speed: the picture is not blank (drawn pixels and
     many colours: shading and the colour map), and what it shows spans
     over three quarters of its width or height (the camera fitted to the
-    focus box: 0.78; 0.68 with its bounding sphere fitted instead)."""
+    focus box: 0.83; 0.68 with its bounding sphere fitted instead)."""
     png = watts.path / "paraview.png"
     if png.exists():
         png.unlink()

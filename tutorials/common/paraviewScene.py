@@ -60,23 +60,23 @@ def _cross(a, b):
 def camera_distance(box, direction, view_up=(0, 0, 1), size=(1400, 600),
                     margin=1.05):
     """The distance from the box's centre along -direction at which the box
-    (xmin, xmax, ymin, ymax, zmin, zmax) just fills the picture of `size`
-    pixels (its height or its width, whichever binds), seen with the view
-    angle 2 HALF_ANGLE: its corners projected on the picture's axes, the
-    nearest corner's depth added (perspective)."""
+    (xmin, xmax, ymin, ymax, zmin, zmax) just fits the picture of `size`
+    pixels, seen in perspective with the view angle 2 HALF_ANGLE: each
+    corner within the view's height and width at its own depth."""
     import math
     d = _unit(direction)
     right = _unit(_cross(d, view_up))
     up = _cross(right, d)
     centre = [0.5 * (box[2 * k] + box[2 * k + 1]) for k in range(3)]
-    corners = [[box[2 * k + ((i >> k) & 1)] - centre[k] for k in range(3)]
-               for i in range(8)]
     dot = (lambda a, b: sum(x * y for x, y in zip(a, b)))
-    half_h = max(abs(dot(c, up)) for c in corners)
-    half_w = max(abs(dot(c, right)) for c in corners)
-    depth = max(-dot(c, d) for c in corners)
-    half = margin * max(half_h, half_w * size[1] / size[0])
-    return half / math.tan(math.radians(HALF_ANGLE)) + depth
+    tv = math.tan(math.radians(HALF_ANGLE)) / margin
+    th = tv * size[0] / size[1]
+    dist = 0.0
+    for i in range(8):
+        c = [box[2 * k + ((i >> k) & 1)] - centre[k] for k in range(3)]
+        dist = max(dist, max(abs(dot(c, up)) / tv, abs(dot(c, right)) / th)
+                   - dot(c, d))
+    return dist
 
 
 def main(argv, case_dir=".", **kwargs):
@@ -89,12 +89,12 @@ def main(argv, case_dir=".", **kwargs):
 
 def scene(case_dir=".", time=None, out="paraview.png", size=(1400, 600),
           view_up=(0, 0, 1), direction=(0, 1, 0), focus=None, solid=True,
-          fill=False):
+          fill=False, top=None):
     """Render the case at time (default: the last written) to out, looking
     along direction at the box focus (xmin, xmax, ymin, ymax, zmin, zmax;
-    default: everything); fill: the mesh coloured by the liquid fraction
-    as well (a case one cell thick); returns what was shown (for tests
-    and logs)."""
+    default: the mesh's bounds, up to z = top if given: the air above
+    left out); fill: the mesh coloured by the liquid fraction as well (a
+    case one cell thick); returns what was shown (for tests and logs)."""
     view = pv.CreateRenderView()
     view.ViewSize = list(size)
     if hasattr(view, "UseColorPaletteForBackground"):
@@ -159,7 +159,9 @@ def scene(case_dir=".", time=None, out="paraview.png", size=(1400, 600),
     # The camera: towards the focus box's centre along direction, far
     # enough for the box to fill the picture's height or its width
     if not focus:
-        focus = reader.GetDataInformation().GetBounds()
+        focus = list(reader.GetDataInformation().GetBounds())
+        if top is not None:
+            focus[5] = min(focus[5], top)
     centre = [0.5 * (focus[2 * k] + focus[2 * k + 1]) for k in range(3)]
     view.CameraFocalPoint = centre
     view.CameraPosition = [c - camera_distance(focus, direction, view_up,
@@ -167,6 +169,7 @@ def scene(case_dir=".", time=None, out="paraview.png", size=(1400, 600),
                            for c, d in zip(centre, _unit(direction))]
     view.CameraViewUp = list(view_up)
     view.CameraViewAngle = 2 * HALF_ANGLE
+    shown["focus"] = [round(b, 6) for b in focus]
     pv.Render(view)
     pv.SaveScreenshot(out, view, ImageResolution=list(size))
     shown["picture"] = out

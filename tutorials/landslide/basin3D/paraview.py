@@ -23,4 +23,4 @@ sys.path.insert(0, os.path.join(os.environ.get(
 import paraviewScene  # noqa: E402
 
 paraviewScene.main(
-    sys.argv, direction=(0.6, 0.8, -0.5))
+    sys.argv, direction=(0.6, 0.8, -0.5), top=0.45)
