@@ -37,7 +37,7 @@ def blocks(path):
     """(first line, last line, kind, heading, stamp) of every block of the
     README `path` (lines from 1; kind "table" or "figure"; stamp the match
     on the next non-blank line or None); set-up sections left out."""
-    lines = Path(path).read_text().splitlines()
+    lines = Path(path).read_text(encoding="utf-8").splitlines()
     found = []
     heading = ""
     i = 0
