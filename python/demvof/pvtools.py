@@ -73,14 +73,20 @@ def last_json(log, prefix=""):
     return json.loads(lines[-1])
 
 
-def picture_extent(png):
-    """(width, height) of the box of a PNG's drawn pixels (not the white
-    background), as fractions of the picture's."""
+def _pixels(png):
+    """A PNG's RGB pixels as 8-bit values, and which are drawn (not the
+    white background)."""
     import matplotlib.image
     img = matplotlib.image.imread(str(png))[..., :3]
     if img.dtype != np.uint8:
         img = np.round(img * 255).astype(np.uint8)
-    drawn = np.any(img < 245, axis=-1)
+    return img, np.any(img < 245, axis=-1)
+
+
+def picture_extent(png):
+    """(width, height) of the box of a PNG's drawn pixels (not the white
+    background), as fractions of the picture's."""
+    drawn = _pixels(png)[1]
     rows, cols = np.nonzero(drawn.any(axis=1))[0], np.nonzero(
         drawn.any(axis=0))[0]
     if not len(rows):
@@ -92,10 +98,7 @@ def picture_extent(png):
 def picture_stats(png):
     """(fraction of pixels that are not the white background, number of
     distinct colours) of a PNG."""
-    import matplotlib.image
-    img = matplotlib.image.imread(str(png))[..., :3]
-    if img.dtype != np.uint8:
-        img = np.round(img * 255).astype(np.uint8)
-    drawn = np.any(img < 245, axis=-1).mean()
+    img, drawn = _pixels(png)
+    drawn = drawn.mean()
     colours = np.unique(img.reshape(-1, 3), axis=0).shape[0]
     return drawn, colours

@@ -163,9 +163,9 @@ def scene(case_dir=".", time=None, out="paraview.png", size=(1400, 600),
         if top is not None:
             focus[5] = min(focus[5], top)
     centre = [0.5 * (focus[2 * k] + focus[2 * k + 1]) for k in range(3)]
+    dist = camera_distance(focus, direction, view_up, size)
     view.CameraFocalPoint = centre
-    view.CameraPosition = [c - camera_distance(focus, direction, view_up,
-                                               size) * d
+    view.CameraPosition = [c - dist * d
                            for c, d in zip(centre, _unit(direction))]
     view.CameraViewUp = list(view_up)
     view.CameraViewAngle = 2 * HALF_ANGLE

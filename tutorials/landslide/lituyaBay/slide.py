@@ -71,7 +71,7 @@ def slide_particles(width, d, scale=1.0, reference=None):
         nxi = int(round(MASS / (perLength * gap)))
         points = slab_lattice(width, d, H, nrow, nxi, scale=scale)
     else:
-        ref, info = slide_particles(width, reference)
+        info = slide_particles(width, reference)[1]
         # The reference's extent: from the slope to its top row's top,
         # from the front to its staggered rows' back
         gap0, row0 = slab_spacing(width, reference)[:2]
