@@ -449,12 +449,7 @@ bool Foam::demVof::particleMap::splitScales
     const scalar kFree = (kTotal > 0 ? spreadFree/kTotal : 0);
     const scalar missing = freePart - kFree;
 
-    scalar& sSpread = scales[0];
-    scalar& sStatic = scales[1];
-    scalar& sFree = scales[2];
-    sSpread = 0;
-    sStatic = 1;
-    sFree = 0;
+    scalar sSpread = 0, sStatic = 1, sFree = 0;
     if (missing < 0)
     {
         sSpread = freePart/spreadFree;
@@ -476,6 +471,7 @@ bool Foam::demVof::particleMap::splitScales
     {
         return false;
     }
+    scales = {sSpread, sStatic, sFree};
     return true;
 }
 
